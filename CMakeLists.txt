@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(PayloadStudio VERSION 0.1.0 DESCRIPTION "Maximum payload of robot arms by optimal control" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PAYLOAD_BUILD_GUI "Build the Qt 6 + Qwt application and widgets" ON)
+option(PAYLOAD_BUILD_TESTS "Build the test suite" ON)
+option(PAYLOAD_BUILD_BENCH "Build the benchmarks in tests/bench" ON)
+
+include(PayloadCompiler)
+
+enable_testing()
+
+add_subdirectory(core)
+if(PAYLOAD_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+if(PAYLOAD_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,7 @@
+#include "core/Version.hpp"
+
+namespace payload {
+
+const char* versionString() { return PAYLOAD_VERSION; }
+
+}  // namespace payload

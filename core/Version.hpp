@@ -1,0 +1,8 @@
+#pragma once
+
+namespace payload {
+
+// The product version, from CMake's project(VERSION ...).
+const char* versionString();
+
+}  // namespace payload

@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# Makes Qwt >= 6.2 for Qt 6 available to CMake (cmake/FindQwt.cmake).
+#  - a system Qwt for Qt 6 (libqwt-qt6-dev, or pkg-config Qt6Qwt6) is used as it is;
+#  - otherwise Qwt 6.3.0's upstream source is fetched, with apt's own tools, from the
+#    source package `qwt` in the unstable suite of the archive this machine's apt already
+#    uses (the host is read from the apt configuration, never written here), verified by
+#    its pinned SHA-256 and built once into .deps/qwt-6.3.0 (reused while intact).
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+deps="$here/.deps"
+version=6.3.0
+prefix="$deps/qwt-$version"
+tarball_name="qwt_$version.orig.tar.bz2"
+sha256=dcb085896c28aaec5518cbc08c0ee2b4e60ada7ac929d82639f6189851a6129a
+stamp="$prefix/.payload-studio-built"
+
+if dpkg-query -W -f='${Status}' libqwt-qt6-dev 2>/dev/null | grep -q "install ok installed" \
+   || pkg-config --exists Qt6Qwt6 2>/dev/null; then
+  echo "qwt: using the system's Qwt for Qt 6" >&2
+  exit 0
+fi
+
+intact() {
+  [ -f "$stamp" ] && [ -f "$prefix/include/qwt_plot.h" ] && [ -f "$prefix/include/qwt_plot_renderer.h" ] \
+    && ls "$prefix"/lib/libqwt.so.* >/dev/null 2>&1 && [ "$(cat "$stamp")" = "$sha256" ]
+}
+if intact; then
+  echo "qwt: $prefix is built" >&2
+  exit 0
+fi
+
+echo "qwt: no Qwt for Qt 6 on this system; building Qwt $version into $prefix" >&2
+rm -rf "$prefix"
+mkdir -p "$deps"
+tarball="$deps/$tarball_name"
+
+have_tarball() {
+  [ -f "$tarball" ] && echo "$sha256  $tarball" | sha256sum -c --status
+}
+
+fail_fetch() {
+  cat >&2 <<MSG
+qwt: could not fetch $tarball_name ($1).
+qwt: install Qwt >= 6.2 built for Qt 6 instead, either
+       - the distribution package libqwt-qt6-dev (Debian 13 and newer), or
+       - Qwt $version's source tarball placed at $tarball (SHA-256 $sha256),
+     then run this script again.
+MSG
+  exit 1
+}
+
+archive_uri() {
+  # The main Debian archive URI of this machine's apt sources (deb822 or one-line form),
+  # skipping the security archive.
+  local uri=""
+  if compgen -G "/etc/apt/sources.list.d/*.sources" >/dev/null; then
+    uri=$(awk 'tolower($1)=="uris:" {for (i=2;i<=NF;i++) print $i}' /etc/apt/sources.list.d/*.sources \
+          | grep -v -- '-security' | grep '/debian/\?$' | head -n 1 || true)
+  fi
+  if [ -z "$uri" ] && [ -f /etc/apt/sources.list ]; then
+    uri=$(awk '$1=="deb" {for (i=2;i<=NF;i++) if ($i ~ /^(https?|ftp|file):/) {print $i; break}}' /etc/apt/sources.list \
+          | grep -v -- '-security' | head -n 1 || true)
+  fi
+  echo "$uri"
+}
+
+if ! have_tarball; then
+  rm -f "$tarball"
+  uri=$(archive_uri)
+  [ -n "$uri" ] || fail_fetch "no Debian archive found in the apt sources"
+  aptdir="$deps/apt"
+  rm -rf "$aptdir"
+  mkdir -p "$aptdir/lists/partial" "$aptdir/cache/archives/partial" "$aptdir/sources.list.d"
+  keyring=/usr/share/keyrings/debian-archive-keyring.gpg
+  echo "deb-src [signed-by=$keyring] $uri unstable main" > "$aptdir/sources.list"
+  aptopts=(-o "Dir::Etc::SourceList=$aptdir/sources.list" -o "Dir::Etc::SourceParts=$aptdir/sources.list.d"
+           -o "Dir::State::Lists=$aptdir/lists" -o "Dir::Cache=$aptdir/cache" -o "Debug::NoLocking=1")
+  echo "qwt: reading the unstable suite's source index" >&2
+  apt-get "${aptopts[@]}" -q update >&2 || fail_fetch "apt-get update of the private source list failed"
+  src_uri=$(apt-get "${aptopts[@]}" --print-uris source "qwt=$version-*" 2>/dev/null \
+            | grep -o "'[^']*$tarball_name'" | tr -d "'" | head -n 1 || true)
+  if [ -z "$src_uri" ]; then
+    src_uri=$(apt-get "${aptopts[@]}" --print-uris source qwt 2>/dev/null \
+              | grep -o "'[^']*$tarball_name'" | tr -d "'" | head -n 1 || true)
+  fi
+  [ -n "$src_uri" ] || fail_fetch "the source package qwt does not list $tarball_name"
+  /usr/lib/apt/apt-helper download-file "$src_uri" "$tarball" "SHA256:$sha256" >&2 \
+    || fail_fetch "download or checksum failed"
+  have_tarball || fail_fetch "checksum mismatch"
+fi
+
+build="$deps/qwt-build"
+rm -rf "$build"
+mkdir -p "$build"
+tar -xjf "$tarball" -C "$build"
+src="$build/qwt-$version"
+[ -f "$src/qwtconfig.pri" ] || { echo "qwt: unexpected tarball layout" >&2; exit 1; }
+
+# qwtconfig.pri decides the prefix and the parts built; a prefix given to qmake6 on the
+# command line is overridden by it, so the file itself is edited.
+sed -i \
+  -e "s|^\(\s*QWT_INSTALL_PREFIX\s*=\).*|\1 $prefix|" \
+  -e 's|^\(\s*QWT_CONFIG\s*+=\s*QwtDesigner\)|#\1|' \
+  -e 's|^\(\s*QWT_CONFIG\s*+=\s*QwtExamples\)|#\1|' \
+  -e 's|^\(\s*QWT_CONFIG\s*+=\s*QwtPlayground\)|#\1|' \
+  -e 's|^\(\s*QWT_CONFIG\s*+=\s*QwtTests\)|#\1|' \
+  -e 's|^\(\s*QWT_CONFIG\s*+=\s*QwtOpenGL\)|#\1|' \
+  "$src/qwtconfig.pri"
+grep -q "QwtSvg" "$src/qwtconfig.pri" || { echo "qwt: qwtconfig.pri has no QwtSvg switch" >&2; exit 1; }
+
+qmake=$(command -v qmake6 || true)
+[ -n "$qmake" ] || qmake=/usr/lib/qt6/bin/qmake
+[ -x "$qmake" ] || { echo "qwt: qmake6 not found (install qt6-base-dev-tools)" >&2; exit 1; }
+
+jobs=$(nproc 2>/dev/null || echo 2)
+( cd "$src" && "$qmake" qwt.pro >&2 && make -j"$jobs" >&2 && make install >&2 )
+echo "$sha256" > "$stamp"
+rm -rf "$build"
+intact || { echo "qwt: build finished but $prefix is incomplete" >&2; exit 1; }
+echo "qwt: built into $prefix" >&2
