@@ -1,0 +1,1 @@
+# Rigid-body dynamics templated on the scalar (issue 3).

@@ -1,0 +1,62 @@
+#pragma once
+
+// What an arm is (immutable once loaded), Pinocchio style: the kinematic tree reduced to a
+// serial chain from the root link to the tip link, one moving body per actuated joint.
+// Scratch space for evaluations lives elsewhere (core/dynamics), never here.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace payload {
+
+// Any problem with a model file or its data: the message names the file, link or joint.
+class ModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class JointType { Revolute, Continuous, Prismatic };
+
+// Mass properties of one moving body, in that body's frame (the frame of the joint that
+// moves it). Fixed children are already merged in.
+struct BodyInertia {
+  double mass = 0.0;                                        // kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();            // m, body frame
+  Eigen::Matrix3d inertiaAtCom = Eigen::Matrix3d::Zero();   // kg·m², about com, body-frame axes
+};
+
+struct Joint {
+  std::string name;
+  JointType type = JointType::Revolute;
+  // Parent body frame → this joint's frame at q = 0 (URDF <origin>, with any fixed joints
+  // between the two moving bodies composed in). The body moved by this joint has this frame.
+  Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit vector, joint frame
+  bool hasPositionLimits = false;
+  double lower = 0.0;     // rad (revolute) or m (prismatic)
+  double upper = 0.0;     // rad or m
+  double effort = 0.0;    // N·m or N, URDF <limit effort>; 0 when absent
+  double velocity = 0.0;  // rad/s or m/s, URDF <limit velocity>; 0 when absent
+  std::string childLink;  // the URDF link this joint moves
+};
+
+struct RobotModel {
+  std::string name;
+  std::string sourceFile;  // URDF path it was loaded from, for messages
+  std::string rootLink;
+  std::string tipLink;
+  std::vector<Joint> joints;        // root to tip, actuated joints only
+  std::vector<BodyInertia> bodies;  // bodies[i] is moved by joints[i]
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);  // m/s², world frame
+  // Where the payload point mass sits: a point in the tip body's frame (m). Its mass is a
+  // runtime parameter (mp), never part of the model.
+  Eigen::Vector3d payloadOffset = Eigen::Vector3d::Zero();
+
+  int dof() const { return static_cast<int>(joints.size()); }
+};
+
+}  // namespace payload

@@ -1,0 +1,4 @@
+# One test executable per core area, each listed in its own folder.
+add_subdirectory(model)
+add_subdirectory(dynamics)
+add_subdirectory(bvp)

@@ -1,0 +1,1 @@
+# BVP solver tests.

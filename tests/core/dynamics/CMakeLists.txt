@@ -1,0 +1,1 @@
+# Dynamics tests (issue 3).
