@@ -1,3 +1,4 @@
 target_sources(payload_core PRIVATE
   PlanarTwoLink.cpp
+  UrdfLoader.cpp
 )

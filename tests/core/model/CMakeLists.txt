@@ -1,3 +1,6 @@
 payload_add_gtest(core_model_tests core
   test_planar_two_link.cpp
 )
+payload_add_gtest(core_urdf_tests core
+  test_urdf_loader.cpp
+)

@@ -1,0 +1,336 @@
+#include "core/model/UrdfLoader.hpp"
+
+#include <console_bridge/console.h>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+namespace payload {
+
+namespace {
+
+// console_bridge is process-global: route urdfdom's messages into a string for the duration of
+// one parse, so they end up in the ModelError instead of on stderr.
+class CapturingHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*file*/,
+           int /*line*/) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_WARN) return;
+    if (!messages.empty()) messages += "; ";
+    messages += text;
+  }
+  std::string messages;
+};
+
+std::mutex& parseMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+urdf::ModelInterfaceSharedPtr parseCapturing(const std::string& xml, std::string& messages) {
+  std::lock_guard<std::mutex> lock(parseMutex());
+  CapturingHandler handler;
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& error) {
+    handler.messages += std::string(handler.messages.empty() ? "" : "; ") + error.what();
+    model.reset();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  messages = handler.messages;
+  // urdfdom's messages often end with a newline; keep the ModelError on one line.
+  for (char& c : messages)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!messages.empty() && messages.back() == ' ') messages.pop_back();
+  return model;
+}
+
+bool finite(double v) { return std::isfinite(v); }
+
+Eigen::Isometry3d toIsometry(const urdf::Pose& pose, const std::string& where) {
+  const auto& p = pose.position;
+  const auto& r = pose.rotation;
+  for (double v : {p.x, p.y, p.z, r.x, r.y, r.z, r.w})
+    if (!finite(v)) throw ModelError(where + ": <origin> has a non-finite number");
+  Eigen::Quaterniond quaternion(r.w, r.x, r.y, r.z);
+  if (quaternion.norm() < 1e-12) throw ModelError(where + ": <origin> rotation is degenerate");
+  quaternion.normalize();
+  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
+  transform.linear() = quaternion.toRotationMatrix();
+  transform.translation() = Eigen::Vector3d(p.x, p.y, p.z);
+  return transform;
+}
+
+bool isMoving(const urdf::Joint& joint) { return joint.type != urdf::Joint::FIXED; }
+
+// Name of the first non-fixed joint in the subtree below `joint` (including itself), or empty.
+std::string firstMovingJoint(const urdf::ModelInterface& model, const urdf::Joint& joint) {
+  if (isMoving(joint)) return joint.name;
+  const auto child = model.getLink(joint.child_link_name);
+  if (!child) return {};
+  for (const auto& grandChild : child->child_joints) {
+    const std::string found = firstMovingJoint(model, *grandChild);
+    if (!found.empty()) return found;
+  }
+  return {};
+}
+
+// Mass properties accumulated about the body origin, so merging is exact.
+struct BodyAccumulator {
+  double mass = 0.0;                                          // kg
+  Eigen::Vector3d firstMoment = Eigen::Vector3d::Zero();      // kg·m, body frame
+  Eigen::Matrix3d inertiaAtOrigin = Eigen::Matrix3d::Zero();  // kg·m², about body origin
+  bool hasInertial = false;
+};
+
+Eigen::Matrix3d skewSquareTerm(const Eigen::Vector3d& c) {
+  // Parallel-axis term: |c|²·1 − c·cᵀ.
+  return c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose();
+}
+
+class ChainBuilder {
+ public:
+  ChainBuilder(const urdf::ModelInterface& urdf, std::string source, const UrdfOptions& options)
+      : urdf_(urdf), source_(std::move(source)), options_(options) {}
+
+  UrdfChain build() {
+    const auto root = urdf_.getRoot();
+    if (!root) throw ModelError(source_ + ": the URDF has no root link");
+    const auto tip = findTip();
+
+    // The unique path root → tip, read backwards along parent joints.
+    std::vector<urdf::LinkConstSharedPtr> pathLinks;
+    std::vector<urdf::JointConstSharedPtr> pathJoints;
+    for (urdf::LinkConstSharedPtr link = tip; link; link = link->getParent()) {
+      pathLinks.insert(pathLinks.begin(), link);
+      if (link->parent_joint) pathJoints.insert(pathJoints.begin(), link->parent_joint);
+    }
+    for (const auto& joint : pathJoints) checkChainJoint(*joint);
+
+    UrdfChain chain;
+    RobotModel& model = chain.model;
+    model.name = urdf_.getName();
+    model.sourceFile = source_;
+    model.rootLink = root->name;
+    model.tipLink = tip->name;
+    for (int k = 0; k < 3; ++k)
+      if (!finite(options_.gravity(k)) || !finite(options_.payloadOffset(k)))
+        throw ModelError(source_ + ": gravity and payload offset must be finite");
+    model.gravity = options_.gravity;
+
+    int body = -1;                                                 // -1: still on the world
+    Eigen::Isometry3d bodyToLink = Eigen::Isometry3d::Identity();  // body frame → current link
+    for (size_t k = 0; k < pathLinks.size(); ++k) {
+      const urdf::Joint* next = k < pathJoints.size() ? pathJoints[k].get() : nullptr;
+      addLinkWithFixedSubtrees(*pathLinks[k], next, body, bodyToLink, chain.links);
+      if (!next) break;
+      const Eigen::Isometry3d origin = toIsometry(next->parent_to_joint_origin_transform, jointWhere(*next));
+      if (!isMoving(*next)) {
+        bodyToLink = bodyToLink * origin;
+        continue;
+      }
+      model.joints.push_back(makeJoint(*next, bodyToLink * origin));
+      accumulators_.emplace_back();
+      body = static_cast<int>(model.joints.size()) - 1;
+      bodyToLink = Eigen::Isometry3d::Identity();
+    }
+    if (model.joints.empty())
+      throw ModelError(source_ + ": no moving joint between root link '" + root->name + "' and tip link '" +
+                       tip->name + "' (empty chain)");
+
+    for (size_t i = 0; i < model.joints.size(); ++i) model.bodies.push_back(finishBody(i, model.joints[i]));
+    model.payloadOffset = bodyToLink * options_.payloadOffset;  // m, tip body frame
+    return chain;
+  }
+
+ private:
+  std::string jointWhere(const urdf::Joint& joint) const { return source_ + ": joint '" + joint.name + "'"; }
+  std::string linkWhere(const std::string& link) const { return source_ + ": link '" + link + "'"; }
+
+  urdf::LinkConstSharedPtr findTip() const {
+    if (!options_.tipLink.empty()) {
+      const auto tip = urdf_.getLink(options_.tipLink);
+      if (!tip) throw ModelError(source_ + ": tip link '" + options_.tipLink + "' does not exist");
+      return tip;
+    }
+    std::vector<std::string> leaves;
+    for (const auto& [name, link] : urdf_.links_)
+      if (link->child_joints.empty()) leaves.push_back(name);
+    if (leaves.size() == 1) return urdf_.getLink(leaves.front());
+    std::string list;
+    for (const auto& name : leaves) list += (list.empty() ? "'" : ", '") + name + "'";
+    throw ModelError(source_ + ": the tree has several leaf links (" + list + "); choose the tip link");
+  }
+
+  void checkChainJoint(const urdf::Joint& joint) const {
+    if (joint.mimic)
+      throw ModelError(jointWhere(joint) + ": mimic joints (of '" + joint.mimic->joint_name +
+                       "') are not supported on the chain");
+    switch (joint.type) {
+      case urdf::Joint::REVOLUTE:
+      case urdf::Joint::CONTINUOUS:
+      case urdf::Joint::PRISMATIC:
+      case urdf::Joint::FIXED:
+        return;
+      case urdf::Joint::PLANAR:
+        throw ModelError(jointWhere(joint) + ": planar joints are not supported on the chain");
+      case urdf::Joint::FLOATING:
+        throw ModelError(jointWhere(joint) + ": floating joints are not supported on the chain");
+      default:
+        throw ModelError(jointWhere(joint) + ": joint type unknown");
+    }
+  }
+
+  Joint makeJoint(const urdf::Joint& source, const Eigen::Isometry3d& placement) const {
+    Joint joint;
+    joint.name = source.name;
+    joint.childLink = source.child_link_name;
+    joint.placement = placement;
+    joint.type = source.type == urdf::Joint::PRISMATIC    ? JointType::Prismatic
+                 : source.type == urdf::Joint::CONTINUOUS ? JointType::Continuous
+                                                          : JointType::Revolute;
+    const Eigen::Vector3d axis(source.axis.x, source.axis.y, source.axis.z);
+    if (!axis.allFinite()) throw ModelError(jointWhere(source) + ": <axis> has a non-finite number");
+    if (axis.norm() < 1e-12) throw ModelError(jointWhere(source) + ": <axis> is the zero vector");
+    joint.axis = axis.normalized();
+    if (const auto& limits = source.limits) {
+      for (double v : {limits->lower, limits->upper, limits->effort, limits->velocity})
+        if (!finite(v)) throw ModelError(jointWhere(source) + ": <limit> has a non-finite number");
+      if (limits->effort < 0.0 || limits->velocity < 0.0)
+        throw ModelError(jointWhere(source) + ": <limit> effort and velocity must not be negative");
+      joint.effort = limits->effort;      // N·m or N
+      joint.velocity = limits->velocity;  // rad/s or m/s
+      // Continuous joints have no position limits; lower == upper (both default 0) reads as none.
+      if (joint.type != JointType::Continuous && limits->lower != limits->upper) {
+        if (limits->lower > limits->upper)
+          throw ModelError(jointWhere(source) + ": <limit> lower is above upper");
+        joint.hasPositionLimits = true;
+        joint.lower = limits->lower;
+        joint.upper = limits->upper;
+      }
+    }
+    return joint;
+  }
+
+  // Records `link` (pose bodyToLink in `body`), adds its inertia to that body, and merges every
+  // child subtree except the chain's own next joint; such subtrees must hold fixed joints only.
+  void addLinkWithFixedSubtrees(const urdf::Link& link, const urdf::Joint* chainJoint, int body,
+                                const Eigen::Isometry3d& bodyToLink, std::vector<LinkFrame>& frames) {
+    frames.push_back({link.name, body, bodyToLink});
+    addInertial(link, body, bodyToLink);
+    for (const auto& child : link.child_joints) {
+      if (child.get() == chainJoint) continue;
+      const std::string moving = firstMovingJoint(urdf_, *child);
+      if (!moving.empty())
+        throw ModelError(linkWhere(link.name) + ": the chain branches here: joint '" + moving +
+                         "' moves a subtree that is not on the root-to-tip chain (ending at '" +
+                         (options_.tipLink.empty() ? std::string("the tip") : options_.tipLink) + "')");
+      const auto childLink = urdf_.getLink(child->child_link_name);
+      if (!childLink) continue;
+      const Eigen::Isometry3d origin =
+          toIsometry(child->parent_to_joint_origin_transform, jointWhere(*child));
+      addLinkWithFixedSubtrees(*childLink, nullptr, body, bodyToLink * origin, frames);
+    }
+  }
+
+  void addInertial(const urdf::Link& link, int body, const Eigen::Isometry3d& bodyToLink) {
+    const auto& inertial = link.inertial;
+    if (!inertial) return;
+    const std::string where = linkWhere(link.name);
+    const double m = inertial->mass;  // kg
+    for (double v :
+         {m, inertial->ixx, inertial->ixy, inertial->ixz, inertial->iyy, inertial->iyz, inertial->izz})
+      if (!finite(v)) throw ModelError(where + ": <inertial> has a non-finite number");
+    if (m < 0.0) throw ModelError(where + ": negative mass " + std::to_string(m) + " kg");
+    Eigen::Matrix3d inertia;  // kg·m², about com, inertial-frame axes
+    inertia << inertial->ixx, inertial->ixy, inertial->ixz, inertial->ixy, inertial->iyy, inertial->iyz,
+        inertial->ixz, inertial->iyz, inertial->izz;
+    const Eigen::Vector3d eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
+    const double scale = std::max(1.0, inertia.cwiseAbs().maxCoeff());
+    if (m > 0.0 && eigenvalues.minCoeff() <= 0.0)
+      throw ModelError(where + ": inertia is not positive definite (smallest eigenvalue " +
+                       std::to_string(eigenvalues.minCoeff()) + " kg·m²)");
+    if (m == 0.0 && eigenvalues.minCoeff() < -1e-12 * scale)
+      throw ModelError(where + ": inertia of a massless link is not positive semi-definite");
+    if (body < 0) return;  // fixed to the world: no dynamics
+
+    const Eigen::Isometry3d bodyToInertial = bodyToLink * toIsometry(inertial->origin, where + " <inertial>");
+    const Eigen::Matrix3d R = bodyToInertial.linear();
+    const Eigen::Vector3d c = bodyToInertial.translation();  // m, com in body frame
+    BodyAccumulator& acc = accumulators_[static_cast<size_t>(body)];
+    acc.hasInertial = true;
+    acc.mass += m;
+    acc.firstMoment += m * c;
+    acc.inertiaAtOrigin += R * inertia * R.transpose() + m * skewSquareTerm(c);  // parallel axis
+  }
+
+  BodyInertia finishBody(size_t index, const Joint& joint) const {
+    const BodyAccumulator& acc = accumulators_[index];
+    const std::string where = source_ + ": joint '" + joint.name + "'";
+    if (!acc.hasInertial)
+      throw ModelError(where + ": the body it moves (link '" + joint.childLink +
+                       "' and its fixed children) has no <inertial>");
+    BodyInertia body;
+    body.mass = acc.mass;
+    if (acc.mass > 0.0) body.com = acc.firstMoment / acc.mass;
+    body.inertiaAtCom = acc.inertiaAtOrigin - acc.mass * skewSquareTerm(body.com);
+    body.inertiaAtCom = 0.5 * (body.inertiaAtCom + body.inertiaAtCom.transpose()).eval();
+    if (acc.mass == 0.0 && body.inertiaAtCom.isZero(0.0))
+      throw ModelError(where + ": the body it moves (link '" + joint.childLink +
+                       "') has zero mass and inertia");
+    return body;
+  }
+
+  const urdf::ModelInterface& urdf_;
+  std::string source_;
+  const UrdfOptions& options_;
+  std::vector<BodyAccumulator> accumulators_;
+};
+
+}  // namespace
+
+std::string readUrdfText(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) throw ModelError(path + ": URDF file not found");
+  if (std::filesystem::is_directory(status)) throw ModelError(path + ": is a directory, not a URDF file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError(path + ": cannot open URDF file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ModelError(path + ": error while reading URDF file");
+  return text.str();
+}
+
+UrdfChain loadUrdfChainString(const std::string& xml, const UrdfOptions& options,
+                              const std::string& sourceName) {
+  std::string messages;
+  const auto urdf = parseCapturing(xml, messages);
+  if (!urdf)
+    throw ModelError(sourceName + ": URDF does not parse" + (messages.empty() ? "" : ": " + messages));
+  return ChainBuilder(*urdf, sourceName, options).build();
+}
+
+UrdfChain loadUrdfChainFile(const std::string& path, const UrdfOptions& options) {
+  return loadUrdfChainString(readUrdfText(path), options, path);
+}
+
+RobotModel loadUrdfString(const std::string& xml, const UrdfOptions& options, const std::string& sourceName) {
+  return loadUrdfChainString(xml, options, sourceName).model;
+}
+
+RobotModel loadUrdfFile(const std::string& path, const UrdfOptions& options) {
+  return loadUrdfChainFile(path, options).model;
+}
+
+}  // namespace payload
