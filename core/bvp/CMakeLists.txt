@@ -1,1 +1,2 @@
-# Two-point boundary value problem solvers (collocation, shooting).
+target_sources(
+    payload_core PRIVATE BvpSolution.cpp CollocationSystem.cpp CollocationSolver.cpp MeshRefinement.cpp)

@@ -1,1 +1,3 @@
-# BVP solver tests.
+payload_add_gtest(core_bvp_tests core
+  test_collocation.cpp
+)

@@ -1,0 +1,257 @@
+#include "core/bvp/CollocationSolver.hpp"
+
+#include "core/bvp/BvpProblem.hpp"
+#include "core/bvp/CollocationSystem.hpp"
+#include "core/bvp/MeshRefinement.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace payload::bvp {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string format(const char* pattern, double a, double b = 0.0) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, pattern, a, b);
+  return buffer;
+}
+
+// Componentwise scale of the unknowns for the Newton correction: each component of y by
+// its own largest magnitude on the mesh, so small costates count as much as large angles.
+Eigen::VectorXd componentScale(const Eigen::MatrixXd& Y, double absTol) {
+  return Y.cwiseAbs().rowwise().maxCoeff().array().max(absTol).matrix();
+}
+
+double scaledMax(const Eigen::VectorXd& step, const Eigen::VectorXd& scale) {
+  const int d = static_cast<int>(scale.size());
+  const Eigen::Map<const Eigen::MatrixXd> blocks(step.data(), d, step.size() / d);
+  return (blocks.array().colwise() / scale.array()).abs().maxCoeff();
+}
+
+double scaledSquaredNorm(const Eigen::VectorXd& step, const Eigen::VectorXd& scale) {
+  const int d = static_cast<int>(scale.size());
+  const Eigen::Map<const Eigen::MatrixXd> blocks(step.data(), d, step.size() / d);
+  return (blocks.array().colwise() / scale.array()).square().sum();
+}
+
+class Solver {
+ public:
+  Solver(BvpProblem& problem, const CollocationOptions& options) : problem_(problem), options_(options) {}
+
+  BvpSolution run(Eigen::VectorXd t, Eigen::MatrixXd Y);
+
+ private:
+  enum class NewtonOutcome { Converged, Failed, Singular, NonFinite, Stop };
+  NewtonOutcome newton(CollocationSystem& system, Eigen::MatrixXd& Y, int meshIteration);
+  bool shouldStop();
+  BvpSolution finish(BvpStatus status, std::string message, const Eigen::VectorXd& t,
+                     const Eigen::MatrixXd& Y, const Eigen::MatrixXd& F);
+  void report(int meshIteration, double correction, const Eigen::VectorXd& t, const Eigen::MatrixXd& Y);
+
+  BvpProblem& problem_;
+  const CollocationOptions& options_;
+  BvpStatistics stats_;
+  Clock::time_point start_ = Clock::now();
+  BvpStatus stopReason_ = BvpStatus::Converged;
+  double lastResidual_ = -1.0;
+};
+
+bool Solver::shouldStop() {
+  if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) {
+    stopReason_ = BvpStatus::Cancelled;
+    return true;
+  }
+  if (std::chrono::duration<double>(Clock::now() - start_).count() > options_.maxTime_s) {
+    stopReason_ = BvpStatus::TimeCap;
+    return true;
+  }
+  if (stats_.newtonIterations >= options_.maxNewtonIterations) {
+    stopReason_ = BvpStatus::IterationCap;
+    return true;
+  }
+  return false;
+}
+
+void Solver::report(int meshIteration, double correction, const Eigen::VectorXd& t,
+                    const Eigen::MatrixXd& Y) {
+  if (!options_.progress) return;
+  CollocationProgress progress;
+  progress.meshIteration = meshIteration;
+  progress.newtonIteration = stats_.newtonIterations;
+  progress.correction = correction;
+  progress.maxResidual = lastResidual_;
+  progress.nodes = static_cast<int>(t.size());
+  progress.t = &t;
+  progress.y = &Y;
+  options_.progress(progress);
+}
+
+// Damped Newton on one mesh. The step length is chosen on the affine-invariant merit
+// ‖J⁻¹ r(Y + αΔ)‖² with the current factorisation (a simplified-Newton correction),
+// accepted when it falls below (1 − 2ασ)·‖Δ‖², σ = 0.2, halving α at most five times.
+Solver::NewtonOutcome Solver::newton(CollocationSystem& system, Eigen::MatrixXd& Y, int meshIteration) {
+  constexpr double kSigma = 0.2;
+  constexpr int kMaxHalvings = 5;
+  const double tolerance = 0.1 * options_.relTol;
+  const int d = system.dimension();
+  Eigen::VectorXd residual, trialResidual;
+  Eigen::MatrixXd trial(Y.rows(), Y.cols());
+  for (int k = 0; k < options_.maxNewtonPerMesh; ++k) {
+    if (shouldStop()) return NewtonOutcome::Stop;
+    if (!system.evaluate(Y, residual, true)) return NewtonOutcome::NonFinite;
+    ++stats_.jacobianEvaluations;
+    if (!system.factored()) return NewtonOutcome::Singular;
+    const Eigen::VectorXd step = -system.solve(residual);
+    if (!step.allFinite()) return NewtonOutcome::Singular;
+    const Eigen::VectorXd scale = componentScale(Y, options_.absTol);
+    const double stepNorm2 = scaledSquaredNorm(step, scale);
+    const double correction = scaledMax(step, scale);
+    ++stats_.newtonIterations;
+    if (correction < tolerance) {
+      // Already converged: the full step is below the tolerance (a line search would only
+      // compare round-off).
+      Y += Eigen::Map<const Eigen::MatrixXd>(step.data(), d, Y.cols());
+      report(meshIteration, correction, system.mesh(), Y);
+      return NewtonOutcome::Converged;
+    }
+
+    double alpha = 1.0;
+    bool accepted = false;
+    double nextCorrection = correction;
+    for (int halving = 0; halving <= kMaxHalvings; ++halving) {
+      trial = Y + alpha * Eigen::Map<const Eigen::MatrixXd>(step.data(), d, Y.cols());
+      if (system.evaluate(trial, trialResidual, false)) {
+        const Eigen::VectorXd next = system.solve(trialResidual);
+        if (next.allFinite() && scaledSquaredNorm(next, scale) <= (1.0 - 2.0 * alpha * kSigma) * stepNorm2) {
+          accepted = true;
+          nextCorrection = scaledMax(next, scale);
+          break;
+        }
+      }
+      alpha *= 0.5;
+    }
+    if (!accepted) {
+      report(meshIteration, correction, system.mesh(), Y);
+      return NewtonOutcome::Failed;
+    }
+    Y = trial;
+    report(meshIteration, alpha * correction, system.mesh(), Y);
+    // Converged when the full step was small, or the step taken left a small correction.
+    if (alpha * correction < tolerance && (alpha == 1.0 || nextCorrection < tolerance)) {
+      return NewtonOutcome::Converged;
+    }
+  }
+  return NewtonOutcome::Failed;
+}
+
+BvpSolution Solver::finish(BvpStatus status, std::string message, const Eigen::VectorXd& t,
+                           const Eigen::MatrixXd& Y, const Eigen::MatrixXd& F) {
+  BvpSolution solution;
+  solution.status = status;
+  solution.message = std::move(message);
+  solution.t = t;
+  solution.y = Y;
+  solution.yp = F;
+  stats_.nodes = static_cast<int>(t.size());
+  stats_.maxResidual = lastResidual_;
+  stats_.time_s = std::chrono::duration<double>(Clock::now() - start_).count();
+  solution.stats = stats_;
+  return solution;
+}
+
+BvpSolution Solver::run(Eigen::VectorXd t, Eigen::MatrixXd Y) {
+  const int d = problem_.dimension();
+  if (d < 1 || t.size() < 2 || Y.rows() != d || Y.cols() != t.size() || !t.allFinite() || !Y.allFinite()) {
+    return finish(BvpStatus::BadInput, "bad input: the initial mesh and guess do not match the problem", t, Y,
+                  Eigen::MatrixXd::Zero(Y.rows(), Y.cols()));
+  }
+  for (int i = 0; i + 1 < t.size(); ++i) {
+    if (!(t(i + 1) > t(i))) {
+      return finish(BvpStatus::BadInput, "bad input: the mesh is not strictly increasing", t, Y,
+                    Eigen::MatrixXd::Zero(d, t.size()));
+    }
+  }
+  if (t.size() > options_.maxNodes) {
+    return finish(BvpStatus::NodeCap, "not converged: the initial mesh exceeds the node cap", t, Y,
+                  Eigen::MatrixXd::Zero(d, t.size()));
+  }
+  int failedMeshes = 0;
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(d, t.size());
+  Eigen::VectorXd residuals, newT;
+  Eigen::MatrixXd newY;
+  for (int meshIteration = 0; meshIteration < options_.maxMeshIterations; ++meshIteration) {
+    if (meshIteration > 0) ++stats_.meshRefinements;
+    auto system = std::make_unique<CollocationSystem>(problem_, t);
+    const NewtonOutcome outcome = newton(*system, Y, meshIteration);
+    if (outcome == NewtonOutcome::Stop) {
+      return finish(stopReason_, statusDescription(stopReason_), t, Y, system->slopes());
+    }
+    if (outcome == NewtonOutcome::NonFinite) {
+      return finish(BvpStatus::NonFinite, "not converged: non-finite values in the collocation equations", t,
+                    Y, system->slopes());
+    }
+    if (outcome == NewtonOutcome::Singular) {
+      return finish(BvpStatus::SingularJacobian, "not converged: the collocation Jacobian is singular", t, Y,
+                    system->slopes());
+    }
+    // Slopes at the current iterate for the interpolant.
+    Eigen::VectorXd residual;
+    if (!system->evaluate(Y, residual, false)) {
+      return finish(BvpStatus::NonFinite, "not converged: non-finite values in the collocation equations", t,
+                    Y, system->slopes());
+    }
+    F = system->slopes();
+    if (!intervalResiduals(problem_, t, Y, F, options_.relTol, options_.absTol, residuals)) {
+      return finish(BvpStatus::NonFinite, "not converged: non-finite residual of the interpolant", t, Y, F);
+    }
+    lastResidual_ = residuals.maxCoeff();
+    if (outcome == NewtonOutcome::Converged) {
+      failedMeshes = 0;
+      if (lastResidual_ < options_.relTol) {
+        return finish(BvpStatus::Converged,
+                      format("converged: largest residual %.3g below the tolerance %.3g", lastResidual_,
+                             options_.relTol),
+                      t, Y, F);
+      }
+    } else if (++failedMeshes >= options_.maxFailedMeshes) {
+      return finish(
+          BvpStatus::NewtonStalled,
+          format("not converged: Newton's method stalled on %.0f meshes in a row (largest residual %.3g)",
+                 failedMeshes, lastResidual_),
+          t, Y, F);
+    }
+    refineMesh(t, Y, F, residuals, options_.relTol, newT, newY);
+    if (newT.size() > options_.maxNodes) {
+      return finish(BvpStatus::NodeCap,
+                    format("not converged: the mesh needs %.0f nodes, over the cap of %.0f",
+                           double(newT.size()), double(options_.maxNodes)),
+                    t, Y, F);
+    }
+    if (newT.size() == t.size() && (newT - t).cwiseAbs().maxCoeff() == 0.0 &&
+        outcome != NewtonOutcome::Converged) {
+      return finish(BvpStatus::NewtonStalled,
+                    "not converged: Newton's method stalled and the mesh cannot improve", t, Y, F);
+    }
+    t = newT;
+    Y = newY;
+    F.resize(d, t.size());
+    F.setZero();
+  }
+  return finish(BvpStatus::IterationCap, "not converged: the cap on mesh refinements was reached", t, Y, F);
+}
+
+}  // namespace
+
+BvpSolution solveCollocation(BvpProblem& problem, const Eigen::VectorXd& t, const Eigen::MatrixXd& y,
+                             const CollocationOptions& options) {
+  Solver solver(problem, options);
+  return solver.run(t, y);
+}
+
+}  // namespace payload::bvp

@@ -1,0 +1,47 @@
+#pragma once
+
+// A bvp4c-class solver (Kierzenka & Shampine, ACM TOMS 27(3), 2001): three-point Lobatto
+// IIIa (Simpson) collocation with the C¹ cubic interpolant, fourth order; control of the
+// interpolant's residual by five-point Lobatto quadrature; node insertion and removal;
+// damped Newton on the whole sparse collocation system with the problem's exact
+// Jacobian. Every loop is capped, and the cancellation flag is read at every Newton step.
+
+#include "core/bvp/BvpSolution.hpp"
+
+#include <Eigen/Core>
+
+#include <atomic>
+#include <functional>
+
+namespace payload::bvp {
+
+class BvpProblem;
+
+struct CollocationProgress {
+  int meshIteration = 0;      // 0 on the first mesh
+  int newtonIteration = 0;    // Newton steps so far, over all meshes
+  double correction = 0.0;    // scaled size of the last Newton correction
+  double maxResidual = -1.0;  // largest interval residual of the last mesh check, −1 before one
+  int nodes = 0;
+  const Eigen::VectorXd* t = nullptr;  // current mesh
+  const Eigen::MatrixXd* y = nullptr;  // current iterate, d × nodes
+};
+
+struct CollocationOptions {
+  double relTol = 1e-3;           // residual tolerance, relative
+  double absTol = 1e-6;           // residual threshold, absolute
+  int maxNodes = 2000;            // node cap: fail fast when refinement runs away
+  int maxNewtonIterations = 150;  // total over all meshes
+  int maxNewtonPerMesh = 10;
+  int maxMeshIterations = 40;
+  int maxFailedMeshes = 2;  // consecutive meshes on which Newton fails before giving up
+  double maxTime_s = 60.0;  // wall-time cap, s
+  const std::atomic<bool>* cancel = nullptr;
+  std::function<void(const CollocationProgress&)> progress;
+};
+
+// Solves from the initial mesh t (increasing, ≥ 2 points) and guess y (d × t.size()).
+BvpSolution solveCollocation(BvpProblem& problem, const Eigen::VectorXd& t, const Eigen::MatrixXd& y,
+                             const CollocationOptions& options = {});
+
+}  // namespace payload::bvp

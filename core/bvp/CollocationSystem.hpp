@@ -1,0 +1,55 @@
+#pragma once
+
+// The collocation equations of the three-point Lobatto IIIa (Simpson) scheme on one mesh,
+// with their sparse Jacobian. Unknowns are the node values only (the midpoints are
+// condensed analytically, as in bvp4c):
+//   y_mid,i = (y_i + y_{i+1})/2 − h_i/8 · (f_{i+1} − f_i)
+//   Φ_i     = y_{i+1} − y_i − h_i/6 · (f_i + 4 f(t_mid,i, y_mid,i) + f_{i+1}) = 0
+// stacked after the d boundary conditions: r = [g(y_0, y_N); Φ_0; …; Φ_{N−1}].
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include <vector>
+
+namespace payload::bvp {
+
+class BvpProblem;
+
+class CollocationSystem {
+ public:
+  CollocationSystem(BvpProblem& problem, const Eigen::VectorXd& t);
+
+  int dimension() const { return d_; }
+  int nodes() const { return static_cast<int>(t_.size()); }
+  const Eigen::VectorXd& mesh() const { return t_; }
+
+  // r(Y) into residual (d·nodes); with jacobian, also assembles and factors ∂r/∂Y.
+  // Returns false when a value is not finite.
+  bool evaluate(const Eigen::MatrixXd& Y, Eigen::VectorXd& residual, bool jacobian);
+  // True when the last factorisation succeeded.
+  bool factored() const { return factored_; }
+  // Solves (∂r/∂Y) x = b with the last factorisation.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return lu_.solve(b); }
+
+  // Node slopes f(t_i, y_i) of the last evaluate().
+  const Eigen::MatrixXd& slopes() const { return F_; }
+
+ private:
+  void assemble();
+
+  BvpProblem& problem_;
+  Eigen::VectorXd t_;
+  int d_;
+  Eigen::MatrixXd F_, Fmid_;
+  std::vector<Eigen::MatrixXd> J_, Jmid_;
+  Eigen::MatrixXd dgA_, dgB_;
+  Eigen::VectorXd yBuffer_, fBuffer_, gBuffer_;
+  Eigen::SparseMatrix<double> matrix_;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
+  bool patternAnalysed_ = false;
+  bool factored_ = false;
+};
+
+}  // namespace payload::bvp

@@ -1,0 +1,27 @@
+#pragma once
+
+// Residual control and mesh adaptation of the collocation solver (bvp4c's scheme).
+
+#include <Eigen/Core>
+
+namespace payload::bvp {
+
+class BvpProblem;
+
+// Per interval, the size of the residual r(t) = S'(t) − f(t, S(t)) of the cubic
+// interpolant S, scaled componentwise by max(|f|, absTol/relTol), as the L2 norm over the
+// interval by five-point Lobatto quadrature (r vanishes at the two end points, which
+// leaves the points (1 ± √(3/7))/2 with weight 49/180 and the midpoint with 16/45):
+//   res_i = sqrt(h_i · Σ_k w_k ‖r(τ_k) / scale(τ_k)‖²).
+// The solution is accepted when max_i res_i < relTol. Returns false on non-finite values.
+bool intervalResiduals(BvpProblem& problem, const Eigen::VectorXd& t, const Eigen::MatrixXd& y,
+                       const Eigen::MatrixXd& f, double relTol, double absTol, Eigen::VectorXd& residuals);
+
+// A new mesh from the residuals: one point in the middle of an interval whose residual is
+// above relTol, two (thirds) above 100·relTol; where three neighbouring intervals are all
+// below relTol/20 they become two. New values come from the cubic interpolant.
+void refineMesh(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Eigen::MatrixXd& f,
+                const Eigen::VectorXd& residuals, double relTol, Eigen::VectorXd& newT,
+                Eigen::MatrixXd& newY);
+
+}  // namespace payload::bvp
