@@ -10,6 +10,7 @@ add_library(payload_core Version.cpp)
 add_subdirectory(model)
 add_subdirectory(dynamics)
 add_subdirectory(bvp)
+add_subdirectory(io)
 
 target_include_directories(payload_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(payload_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})

@@ -2,3 +2,4 @@
 add_subdirectory(model)
 add_subdirectory(dynamics)
 add_subdirectory(bvp)
+add_subdirectory(io)

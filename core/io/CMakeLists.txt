@@ -1,0 +1,1 @@
+target_sources(payload_core PRIVATE Project.cpp)
