@@ -17,17 +17,19 @@ namespace payload {
 
 namespace {
 
-// console_bridge is process-global: route urdfdom's messages into a string for the duration of
-// one parse, so they end up in the ModelError instead of on stderr.
+// console_bridge is process-global: route urdfdom's messages into strings for the duration of
+// one parse, so they end up in the ModelError instead of on stderr. urdfdom sometimes logs an
+// error (e.g. a mass that is not a number) yet still returns a model with that element
+// cleared: an error message therefore counts as a failed parse.
 class CapturingHandler : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char* /*file*/,
            int /*line*/) override {
-    if (level < console_bridge::CONSOLE_BRIDGE_LOG_WARN) return;
-    if (!messages.empty()) messages += "; ";
-    messages += text;
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;  // warnings and info: dropped
+    if (!errors.empty()) errors += "; ";
+    errors += text;
   }
-  std::string messages;
+  std::string errors;
 };
 
 std::mutex& parseMutex() {
@@ -35,7 +37,8 @@ std::mutex& parseMutex() {
   return mutex;
 }
 
-urdf::ModelInterfaceSharedPtr parseCapturing(const std::string& xml, std::string& messages) {
+// The parsed model, or null with `errors` saying why.
+urdf::ModelInterfaceSharedPtr parseCapturing(const std::string& xml, std::string& errors) {
   std::lock_guard<std::mutex> lock(parseMutex());
   CapturingHandler handler;
   console_bridge::useOutputHandler(&handler);
@@ -43,15 +46,16 @@ urdf::ModelInterfaceSharedPtr parseCapturing(const std::string& xml, std::string
   try {
     model = urdf::parseURDF(xml);
   } catch (const std::exception& error) {
-    handler.messages += std::string(handler.messages.empty() ? "" : "; ") + error.what();
+    handler.errors += std::string(handler.errors.empty() ? "" : "; ") + error.what();
     model.reset();
   }
   console_bridge::restorePreviousOutputHandler();
-  messages = handler.messages;
+  errors = handler.errors;
   // urdfdom's messages often end with a newline; keep the ModelError on one line.
-  for (char& c : messages)
+  for (char& c : errors)
     if (c == '\n' || c == '\r') c = ' ';
-  while (!messages.empty() && messages.back() == ' ') messages.pop_back();
+  while (!errors.empty() && errors.back() == ' ') errors.pop_back();
+  if (!errors.empty()) model.reset();
   return model;
 }
 
@@ -314,10 +318,9 @@ std::string readUrdfText(const std::string& path) {
 
 UrdfChain loadUrdfChainString(const std::string& xml, const UrdfOptions& options,
                               const std::string& sourceName) {
-  std::string messages;
-  const auto urdf = parseCapturing(xml, messages);
-  if (!urdf)
-    throw ModelError(sourceName + ": URDF does not parse" + (messages.empty() ? "" : ": " + messages));
+  std::string errors;
+  const auto urdf = parseCapturing(xml, errors);
+  if (!urdf) throw ModelError(sourceName + ": URDF does not parse" + (errors.empty() ? "" : ": " + errors));
   return ChainBuilder(*urdf, sourceName, options).build();
 }
 

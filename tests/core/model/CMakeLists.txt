@@ -4,4 +4,5 @@ payload_add_gtest(core_model_tests core
 payload_add_gtest(core_urdf_tests core
   test_urdf_loader.cpp
   test_urdf_models.cpp
+  test_bad_urdf.cpp
 )
