@@ -1,4 +1,5 @@
 target_sources(payload_core PRIVATE
   PlanarTwoLink.cpp
   UrdfLoader.cpp
+  MotorData.cpp
 )
