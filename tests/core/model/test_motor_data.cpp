@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <string>
 
 namespace {
@@ -82,10 +81,10 @@ TEST(MotorData, ValidationNamesTheJoint) {
       EXPECT_NE(std::string(error.what()).find("joint 'elbow'"), std::string::npos) << error.what();
     }
   }
-  EXPECT_THROW(
-      payload::torqueBounds(std::vector<Motor>{{1.0, 1.0}}, Eigen::VectorXd(Eigen::VectorXd::Zero(2)),
-                            *std::make_unique<Eigen::VectorXd>(), *std::make_unique<Eigen::VectorXd>()),
-      std::invalid_argument);
+  Eigen::VectorXd Uplus, Uminus;
+  const Eigen::VectorXd twoVelocities = Eigen::VectorXd::Zero(2);
+  EXPECT_THROW(payload::torqueBounds(std::vector<Motor>{{1.0, 1.0}}, twoVelocities, Uplus, Uminus),
+               std::invalid_argument);
 }
 
 TEST(MotorData, MissingUrdfLimitNamesTheJoint) {
