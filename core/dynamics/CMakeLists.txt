@@ -1,1 +1,11 @@
 # Rigid-body dynamics templated on the scalar (issue 3).
+target_sources(payload_core PRIVATE
+  ChainConstants.cpp
+  Kinematics.cpp
+  Rnea.cpp
+  Crba.cpp
+  DerivativeEngine.cpp
+  DynamicsWorkspace.cpp
+  ForwardDynamics.cpp
+  Energy.cpp
+)

@@ -1,1 +1,5 @@
 # Dynamics tests (issue 3).
+payload_add_gtest(core_dynamics_tests core
+  test_closed_form.cpp
+  test_derivatives.cpp
+)

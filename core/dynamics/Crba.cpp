@@ -1,0 +1,7 @@
+#include "core/dynamics/Crba.hxx"
+
+namespace payload {
+
+template void crba<double>(const RobotModel&, DynamicsData<double>&, const Eigen::VectorXd&, double);
+
+}  // namespace payload

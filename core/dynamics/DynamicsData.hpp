@@ -1,0 +1,72 @@
+#pragma once
+
+// Scratch space for one evaluation of the rigid-body algorithms on scalar type Scalar
+// (double, or an AD scalar from core/dynamics/Dual.hpp), Pinocchio style: built once from
+// a RobotModel, reused for every call, so the algorithms never allocate. One DynamicsData
+// serves one model; build a new one if the model changes.
+
+#include "core/dynamics/ChainConstants.hpp"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace payload {
+
+template <class Scalar>
+using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+template <class Scalar>
+using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+template <class Scalar>
+using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+template <class Scalar>
+using MatrixX = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+template <class Scalar>
+struct DynamicsData {
+  explicit DynamicsData(const RobotModel& model) : chain(ChainConstants::fromModel(model)) {
+    const auto n = static_cast<std::size_t>(chain.dof());
+    Rrel.resize(n);
+    prel.resize(n);
+    Rworld.resize(n);
+    pworld.resize(n);
+    omega.resize(n);
+    alpha.resize(n);
+    accel.resize(n);
+    force.resize(n);
+    moment.resize(n);
+    compositeMass.resize(n);
+    compositeH.resize(n);
+    compositeJ.resize(n);
+    tau.resize(chain.dof());
+    D.resize(chain.dof(), chain.dof());
+  }
+
+  int dof() const { return chain.dof(); }
+
+  ChainConstants chain;
+
+  // Kinematics. Body i's frame in its parent's (body i−1, or the root link for i = 0).
+  std::vector<Matrix3<Scalar>> Rrel;  // rotation parent ← body
+  std::vector<Vector3<Scalar>> prel;  // m, body origin in the parent frame
+  // Body i's frame in the world (= root link) frame.
+  std::vector<Matrix3<Scalar>> Rworld;
+  std::vector<Vector3<Scalar>> pworld;  // m
+  Vector3<Scalar> payloadPosition;      // m, world frame
+
+  // RNEA, body frame i, about the body origin.
+  std::vector<Vector3<Scalar>> omega;   // rad/s
+  std::vector<Vector3<Scalar>> alpha;   // rad/s²
+  std::vector<Vector3<Scalar>> accel;   // m/s², origin, gravity folded in (base accelerates by −g)
+  std::vector<Vector3<Scalar>> force;   // N, exerted on body i by body i−1
+  std::vector<Vector3<Scalar>> moment;  // N·m, about the origin of body i
+  VectorX<Scalar> tau;                  // N·m or N, joint torques/forces
+
+  // CRBA: composite body i..n−1 in frame i.
+  std::vector<Scalar> compositeMass;        // kg
+  std::vector<Vector3<Scalar>> compositeH;  // kg·m
+  std::vector<Matrix3<Scalar>> compositeJ;  // kg·m², about origin i
+  MatrixX<Scalar> D;                        // joint-space mass matrix D(q)
+};
+
+}  // namespace payload

@@ -1,0 +1,35 @@
+#pragma once
+
+// Everything one thread needs to evaluate the dynamics of one model repeatedly without
+// allocating: the double DynamicsData, the Cholesky factor of D(q), scratch matrices and the
+// AD derivative engine. Build one per model and per thread; not shareable across threads.
+
+#include "core/dynamics/DynamicsData.hpp"
+
+#include <memory>
+
+namespace payload {
+
+class DynamicsWorkspace {
+ public:
+  // Throws ModelError for an empty or inconsistent model, or more than 12 joints.
+  explicit DynamicsWorkspace(const RobotModel& model);
+  ~DynamicsWorkspace();
+  DynamicsWorkspace(DynamicsWorkspace&&) noexcept;
+  DynamicsWorkspace& operator=(DynamicsWorkspace&&) noexcept;
+  DynamicsWorkspace(const DynamicsWorkspace&) = delete;
+  DynamicsWorkspace& operator=(const DynamicsWorkspace&) = delete;
+
+  int dof() const;
+  // The double data of the last call (frames from the last kinematics, D from the last CRBA).
+  DynamicsData<double>& data();
+  const DynamicsData<double>& data() const;
+
+  struct Impl;  // core/dynamics/WorkspaceImpl.hpp
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace payload

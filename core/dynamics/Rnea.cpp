@@ -1,0 +1,8 @@
+#include "core/dynamics/Rnea.hxx"
+
+namespace payload {
+
+template void rnea<double>(const RobotModel&, DynamicsData<double>&, const Eigen::VectorXd&,
+                           const Eigen::VectorXd&, const Eigen::VectorXd&, double, const Eigen::Vector3d&);
+
+}  // namespace payload
