@@ -26,7 +26,7 @@ import time
 
 import numpy as np
 import scipy
-from scipy.integrate import solve_bvp
+from scipy.integrate import solve_bvp, solve_ivp
 
 # Table 1 of the paper.
 L1 = L2 = 1.0  # m
@@ -159,6 +159,16 @@ def cold_guess(tf, nodes, velocity):
     return x, y
 
 
+def warm_mesh(res, cap):
+    """Warm start from an accepted solution: its mesh and values (cap = 0), or, since
+    solve_bvp never removes nodes, every k-th node of it so that at most cap remain."""
+    if cap <= 0 or res.x.size <= cap:
+        return res.x, res.y
+    k = math.ceil((res.x.size - 1) / (cap - 1))
+    idx = np.unique(np.append(np.arange(0, res.x.size, k), res.x.size - 1))
+    return res.x[idx], res.y[:, idx]
+
+
 def solve(problem, x, y, args):
     kw = dict(tol=args.tol, max_nodes=args.max_nodes, bc_jac=Problem.bc_jac)
     if not args.fd_jacobian:
@@ -194,7 +204,8 @@ def max_payload(args):
         best = res
         while step >= args.accuracy:
             trial = mp + step
-            res, err, dt = solve(Problem(trial, w2=args.w2, tf=args.tf), best.x, best.y, args)
+            wx, wy = warm_mesh(best, args.warm_nodes)
+            res, err, dt = solve(Problem(trial, w2=args.w2, tf=args.tf), wx, wy, args)
             solves += 1
             ok = res.success and err <= args.epsilon
             print(f"mp={trial:.4f} step={step:.4f} status={res.status} nodes={res.x.size} "
@@ -219,8 +230,24 @@ def max_payload(args):
         "w2": args.w2,
         "tol": args.tol,
         "max_nodes": args.max_nodes,
+        "warm_nodes": args.warm_nodes,
         "tf": args.tf,
     }
+
+
+def replay_error(problem, res):
+    """Independent check of a solution: integrate the state equations (Eq. 19) forward
+    from X(0) with lam2(t) taken from the solution's interpolant and the control law of
+    Eq. 23-24 applied to the integrated state; return Eq. 26 at tf. (Shooting the full
+    8-state system from lam(0) is useless here: with R = 1e-5 it diverges.)"""
+
+    def f(t, s):
+        yy = np.concatenate([s, res.sol(t)[4:8]])[:, None]
+        return problem.rhs(t, yy)[0:4, 0]
+
+    sim = solve_ivp(f, (0.0, problem.tf), res.y[0:4, 0], rtol=1e-10, atol=1e-12,
+                    max_step=problem.tf / 1000.0)
+    return terminal_error(sim.y[:, -1])
 
 
 def solve_once(args):
@@ -241,7 +268,9 @@ def solve_once(args):
         "max_rms_residual": float(np.max(res.rms_residuals)),
         "time_s": dt,
         "terminal_error": err,
+        "replay_terminal_error": replay_error(problem, res) if res.success else None,
         "lambda0": tl(res.y[4:8, 0]),  # [lam1_1, lam1_2, lam2_1, lam2_2] at t = 0
+        "lambda_t": [tl(ys[k]) for k in range(4, 8)],  # [costate][sample]
         "t": tl(ts),
         "u_t": [tl(U1), tl(U2)],  # N·m, [joint][sample]
         "q_t": [tl(ys[0]), tl(ys[1])],  # rad
@@ -305,6 +334,8 @@ def main():
     ap.add_argument("--step", type=float, default=0.5, help="initial payload step, kg (default 0.5)")
     ap.add_argument("--accuracy", type=float, default=0.01, help="e: stop when step < e, kg (default 0.01)")
     ap.add_argument("--epsilon", type=float, default=1e-3, help="Eq. 26 terminal-error bound (default 1e-3)")
+    ap.add_argument("--warm-nodes", type=int, default=0,
+                    help="thin each warm start to at most this many nodes (default 0 = full mesh)")
     ap.add_argument("--tf", type=float, default=1.0, help="final time, s (default 1)")
     ap.add_argument("--fd-jacobian", action="store_true", help="use solve_bvp's finite-difference Jacobian")
     ap.add_argument("--guess-velocity", action="store_true",
