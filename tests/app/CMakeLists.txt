@@ -5,3 +5,17 @@ add_test(NAME cli.help COMMAND payload-cli --help)
 set_tests_properties(cli.help PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "Usage: payload-cli")
 add_test(NAME cli.unknown_command COMMAND payload-cli frobnicate)
 set_tests_properties(cli.unknown_command PROPERTIES LABELS app WILL_FAIL TRUE)
+# payload-cli model: a good model prints its chain and motor data; a bad URDF fails (exit 2).
+add_test(NAME cli.model.twolink COMMAND payload-cli model ${PROJECT_SOURCE_DIR}/models/twolink/twolink.urdf)
+set_tests_properties(cli.model.twolink PROPERTIES LABELS app
+  PASS_REGULAR_EXPRESSION "joint2 +revolute +\\(0, -1, 0\\).*total mass 4 kg.*joint1 +104 +N\\*m +5\\.6")
+add_test(NAME cli.model.puma560_json COMMAND payload-cli model ${PROJECT_SOURCE_DIR}/models/puma560/puma560.urdf --json)
+set_tests_properties(cli.model.puma560_json PROPERTIES LABELS app
+  PASS_REGULAR_EXPRESSION "\"dof\": 6.*\"tipLink\": \"flange\".*\"totalMass\": 23\\.451")
+add_test(NAME cli.model.bad_urdf COMMAND payload-cli model ${PROJECT_SOURCE_DIR}/tests/core/data/bad_urdf/mimic.urdf)
+set_tests_properties(cli.model.bad_urdf PROPERTIES LABELS app WILL_FAIL TRUE)
+add_test(NAME cli.model.bad_urdf_message COMMAND payload-cli model ${PROJECT_SOURCE_DIR}/tests/core/data/bad_urdf/mimic.urdf)
+set_tests_properties(cli.model.bad_urdf_message PROPERTIES LABELS app
+  PASS_REGULAR_EXPRESSION "mimic\\.urdf: joint 'joint2': mimic")
+add_test(NAME cli.model.missing_file COMMAND payload-cli model ${PROJECT_SOURCE_DIR}/no/such/arm.urdf)
+set_tests_properties(cli.model.missing_file PROPERTIES LABELS app WILL_FAIL TRUE)

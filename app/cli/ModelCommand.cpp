@@ -1,0 +1,192 @@
+#include "app/cli/ModelCommand.hpp"
+
+#include "core/model/MotorData.hpp"
+#include "core/model/UrdfLoader.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace payload::cli {
+
+namespace {
+
+constexpr const char* kUsage =
+    "Usage: payload-cli model URDF [--tip LINK] [--json]\n"
+    "\n"
+    "Print the serial chain root -> tip of a URDF (joints, axes, limits), the mass, centre of\n"
+    "mass and inertia of each moving body (fixed links merged), and the motor data taken\n"
+    "from the <limit effort velocity> of each joint.\n"
+    "\n"
+    "  --tip LINK   end the chain at LINK (default: the unique leaf link)\n"
+    "  --json       print one JSON object instead of text\n";
+
+const char* typeName(JointType type) {
+  switch (type) {
+    case JointType::Revolute:
+      return "revolute";
+    case JointType::Continuous:
+      return "continuous";
+    case JointType::Prismatic:
+      return "prismatic";
+  }
+  return "?";
+}
+
+nlohmann::json vec(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+double totalMass(const RobotModel& model) {
+  double mass = 0.0;
+  for (const auto& body : model.bodies) mass += body.mass;
+  return mass;
+}
+
+nlohmann::json toJson(const RobotModel& model, const std::vector<Motor>& motors,
+                      const std::string& motorError) {
+  nlohmann::json out;
+  out["name"] = model.name;
+  out["source"] = model.sourceFile;
+  out["rootLink"] = model.rootLink;
+  out["tipLink"] = model.tipLink;
+  out["dof"] = model.dof();
+  out["gravity"] = vec(model.gravity);
+  out["payloadOffset"] = vec(model.payloadOffset);
+  out["totalMass"] = totalMass(model);
+  out["joints"] = nlohmann::json::array();
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[static_cast<size_t>(i)];
+    const BodyInertia& body = model.bodies[static_cast<size_t>(i)];
+    nlohmann::json j;
+    j["name"] = joint.name;
+    j["type"] = typeName(joint.type);
+    j["axis"] = vec(joint.axis);
+    j["childLink"] = joint.childLink;
+    j["placementXyz"] = vec(joint.placement.translation());
+    j["lower"] = joint.hasPositionLimits ? nlohmann::json(joint.lower) : nlohmann::json();
+    j["upper"] = joint.hasPositionLimits ? nlohmann::json(joint.upper) : nlohmann::json();
+    j["effort"] = joint.effort;
+    j["velocity"] = joint.velocity;
+    j["mass"] = body.mass;
+    j["com"] = vec(body.com);
+    j["inertiaDiagonal"] = vec(body.inertiaAtCom.diagonal());
+    j["inertiaProducts"] =
+        vec(Eigen::Vector3d(body.inertiaAtCom(0, 1), body.inertiaAtCom(0, 2), body.inertiaAtCom(1, 2)));
+    out["joints"].push_back(j);
+  }
+  if (motorError.empty()) {
+    out["motors"] = nlohmann::json::array();
+    for (const Motor& motor : motors)
+      out["motors"].push_back({{"stallTorque", motor.stallTorque},
+                               {"noLoadSpeed", motor.noLoadSpeed},
+                               {"source", motor.fromUrdfLimits ? "urdf-limits" : "project"}});
+  } else {
+    out["motors"] = nullptr;
+    out["motorsError"] = motorError;
+  }
+  return out;
+}
+
+void printText(const RobotModel& model, const std::vector<Motor>& motors, const std::string& motorError) {
+  std::printf("model   %s (%s)\n", model.name.c_str(), model.sourceFile.c_str());
+  std::printf("chain   %s -> %s, %d joints\n", model.rootLink.c_str(), model.tipLink.c_str(), model.dof());
+  std::printf("gravity (%g, %g, %g) m/s^2; payload point (%g, %g, %g) m in the tip body frame\n\n",
+              model.gravity.x(), model.gravity.y(), model.gravity.z(), model.payloadOffset.x(),
+              model.payloadOffset.y(), model.payloadOffset.z());
+  std::printf("%-3s %-16s %-10s %-22s %-24s %s\n", "#", "joint", "type", "axis", "limits", "child link");
+  for (int i = 0; i < model.dof(); ++i) {
+    const Joint& joint = model.joints[static_cast<size_t>(i)];
+    char axis[64], limits[64];
+    std::snprintf(axis, sizeof axis, "(%.3g, %.3g, %.3g)", joint.axis.x(), joint.axis.y(), joint.axis.z());
+    if (joint.hasPositionLimits)
+      std::snprintf(limits, sizeof limits, "[%.4g, %.4g] %s", joint.lower, joint.upper,
+                    joint.type == JointType::Prismatic ? "m" : "rad");
+    else
+      std::snprintf(limits, sizeof limits, "none");
+    std::printf("%-3d %-16s %-10s %-22s %-24s %s\n", i + 1, joint.name.c_str(), typeName(joint.type), axis,
+                limits, joint.childLink.c_str());
+  }
+  std::printf("\n%-3s %-10s %-28s %s\n", "#", "mass kg", "com m (body frame)",
+              "inertia diagonal kg*m^2 (at com)");
+  for (int i = 0; i < model.dof(); ++i) {
+    const BodyInertia& body = model.bodies[static_cast<size_t>(i)];
+    char com[64];
+    std::snprintf(com, sizeof com, "(%.4g, %.4g, %.4g)", body.com.x(), body.com.y(), body.com.z());
+    std::printf("%-3d %-10.4g %-28s (%.4g, %.4g, %.4g)\n", i + 1, body.mass, com, body.inertiaAtCom(0, 0),
+                body.inertiaAtCom(1, 1), body.inertiaAtCom(2, 2));
+  }
+  std::printf("total mass %.6g kg\n\n", totalMass(model));
+  if (!motorError.empty()) {
+    std::printf("motors  unavailable: %s\n", motorError.c_str());
+    return;
+  }
+  std::printf("%-3s %-16s %-14s %-14s %s\n", "#", "motor", "stall torque", "no-load speed", "K2 = ts/wm");
+  for (size_t i = 0; i < motors.size(); ++i) {
+    const bool prismatic = model.joints[i].type == JointType::Prismatic;
+    std::printf("%-3zu %-16s %-8.4g %-5s %-8.4g %-5s %.4g  (from URDF <limit>)\n", i + 1,
+                model.joints[i].name.c_str(), motors[i].stallTorque, prismatic ? "N" : "N*m",
+                motors[i].noLoadSpeed, prismatic ? "m/s" : "rad/s",
+                motors[i].stallTorque / motors[i].noLoadSpeed);
+  }
+}
+
+}  // namespace
+
+int runModelCommand(const Arguments& args) {
+  std::string path;
+  UrdfOptions options;
+  bool json = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg == "-h" || arg == "--help") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (arg == "--json") {
+      json = true;
+    } else if (arg == "--tip") {
+      if (i + 1 >= args.size()) {
+        std::fputs("payload-cli model: --tip needs a link name\n", stderr);
+        return 2;
+      }
+      options.tipLink = args[++i];
+    } else if (!arg.empty() && arg[0] == '-') {
+      std::fprintf(stderr, "payload-cli model: unknown option '%s' (see payload-cli model --help)\n",
+                   arg.c_str());
+      return 2;
+    } else if (path.empty()) {
+      path = arg;
+    } else {
+      std::fprintf(stderr, "payload-cli model: one URDF only (got '%s' and '%s')\n", path.c_str(),
+                   arg.c_str());
+      return 2;
+    }
+  }
+  if (path.empty()) {
+    std::fputs("payload-cli model: no URDF given (see payload-cli model --help)\n", stderr);
+    return 2;
+  }
+
+  RobotModel model;
+  try {
+    model = loadUrdfFile(path, options);
+  } catch (const ModelError& error) {
+    std::fprintf(stderr, "payload-cli model: %s\n", error.what());
+    return 2;
+  }
+  std::vector<Motor> motors;
+  std::string motorError;
+  try {
+    motors = motorsFromUrdfLimits(model, nullptr);
+  } catch (const ModelError& error) {
+    motorError = error.what();  // the model itself is fine: report, do not fail
+  }
+  if (json)
+    std::printf("%s\n", toJson(model, motors, motorError).dump(2).c_str());
+  else
+    printText(model, motors, motorError);
+  return 0;
+}
+
+}  // namespace payload::cli
