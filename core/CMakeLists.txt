@@ -11,6 +11,7 @@ add_subdirectory(model)
 add_subdirectory(dynamics)
 add_subdirectory(bvp)
 add_subdirectory(io)
+add_subdirectory(ocp)
 
 target_include_directories(payload_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(payload_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})

@@ -1,0 +1,2 @@
+target_sources(payload_core PRIVATE HamiltonianSystem.cpp MaxPayloadSearch.cpp OcpResult.cpp OcpSolver
+                   .cpp OptimalControlProblem.cpp)

@@ -1,0 +1,165 @@
+#include "core/ocp/HamiltonianSystem.hpp"
+
+#include "core/dynamics/DynamicsWorkspace.hpp"
+#include "core/dynamics/ForwardDynamics.hpp"
+#include "core/dynamics/Kinematics.hpp"
+
+#include <Eigen/LU>
+
+namespace payload {
+
+HamiltonianSystem::HamiltonianSystem(const OptimalControlProblem& problem)
+    : problem_(problem), n_(problem.dof()) {
+  rho_ = problem_.R.diagonal().maxCoeff();
+  if (!(rho_ > 0.0)) rho_ = 1.0;
+  W1s_ = problem_.W1 / rho_;
+  W2s_ = problem_.W2 / rho_;
+  Rs_ = problem_.R / rho_;
+  RsInverse_ = Rs_.inverse();
+  K1_ = problem_.K1();
+  K2_ = problem_.K2();
+  workspace_ = std::make_unique<DynamicsWorkspace>(*problem_.model);
+  terms_ = std::make_unique<CostateTerms>(n_);
+  for (Eigen::VectorXd* v : {&q_, &qd_, &nu1_, &nu2_, &N_, &a_, &U_, &Uplus_, &Uminus_, &Zn_}) v->resize(n_);
+  Z_.resize(n_, n_);
+  dU_.resize(n_, 4 * n_);
+  saturated_.resize(n_);
+}
+
+HamiltonianSystem::~HamiltonianSystem() = default;
+
+void HamiltonianSystem::computeControl(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                       const Eigen::VectorXd& nu2) {
+  // Eq. 24: U± = ±K1 − K2 X2.
+  Uplus_ = K1_ - K2_.cwiseProduct(qd);
+  Uminus_ = -K1_ - K2_.cwiseProduct(qd);
+  // Eq. 21/23: the unconstrained minimiser −R⁻¹ Zᵀ λ2 (Z symmetric), clipped to the bounds.
+  forwardDynamicsNZ(*problem_.model, *workspace_, q, qd, problem_.mp, N_, Z_);
+  Zn_.noalias() = Z_ * nu2;
+  a_.noalias() = -RsInverse_ * Zn_;
+  for (int i = 0; i < n_; ++i) {
+    if (a_(i) > Uplus_(i)) {
+      U_(i) = Uplus_(i);
+      saturated_(i) = 1;
+    } else if (a_(i) < Uminus_(i)) {
+      U_(i) = Uminus_(i);
+      saturated_(i) = -1;
+    } else {
+      U_(i) = a_(i);
+      saturated_(i) = 0;
+    }
+  }
+}
+
+void HamiltonianSystem::evaluate(double, const Eigen::VectorXd& y, Eigen::VectorXd& f, Eigen::MatrixXd* J) {
+  const int n = n_;
+  q_ = y.segment(0, n);
+  qd_ = y.segment(n, n);
+  nu1_ = y.segment(2 * n, n);
+  nu2_ = y.segment(3 * n, n);
+  computeControl(q_, qd_, nu2_);
+  CostateTerms& c = *terms_;
+  costateTerms(*problem_.model, *workspace_, q_, qd_, U_, nu2_, problem_.mp, c, J != nullptr);
+
+  // Eq. 19: Ẋ1 = X2, Ẋ2 = N + Z U.
+  f.resize(4 * n);
+  f.segment(0, n) = qd_;
+  f.segment(n, n) = c.qdd;
+  // Eq. 20 (and 32): λ̇1 = −W1 X1 − (∂(N + Z U)/∂X1)ᵀ λ2,  λ̇2 = −W2 X2 − λ1 − (∂N/∂X2)ᵀ λ2.
+  f.segment(2 * n, n).noalias() = -W1s_ * q_ - c.g.head(n);
+  f.segment(3 * n, n).noalias() = -W2s_ * qd_ - nu1_ - c.g.tail(n);
+  // Exact formulation: on a saturated component U_i = U±_i(X2), so −dH/dX2 gains
+  // −(∂H/∂U_i)(∂U±_i/∂X2) = +K2_i (R U + Zᵀ λ2)_i.
+  const bool exact = problem_.costates == CostateFormulation::Exact;
+  Eigen::VectorXd dHdU;
+  if (exact) {
+    dHdU.noalias() = Rs_ * U_ + Zn_;
+    for (int i = 0; i < n; ++i) {
+      if (saturated_(i) != 0) f(3 * n + i) += K2_(i) * dHdU(i);
+    }
+  }
+  if (!J) return;
+
+  // dU/dy (n × 4n): on a bound only ∂U±_i/∂X2_i = −K2_i; between the bounds
+  // d(−R⁻¹ Z λ2) = −R⁻¹ (∂(Zλ2)/∂q dq + Z dλ2). At a kink: the side the value falls on.
+  dU_.setZero();
+  for (int i = 0; i < n; ++i) {
+    if (saturated_(i) != 0) {
+      dU_(i, n + i) = -K2_(i);
+    } else {
+      dU_.block(i, 0, 1, n).noalias() = -RsInverse_.row(i) * c.dZlambda_dq;
+      dU_.block(i, 3 * n, 1, n).noalias() = -RsInverse_.row(i) * c.Z;
+    }
+  }
+  Eigen::MatrixXd& jac = *J;
+  jac.setZero(4 * n, 4 * n);
+  jac.block(0, n, n, n).setIdentity();
+  // Ẋ2 = q̈(q, q̇, U(y)).
+  jac.block(n, 0, n, n) = c.dqdd_dq;
+  jac.block(n, n, n, n) = c.dqdd_dqd;
+  jac.block(n, 0, n, 4 * n).noalias() += c.Z * dU_;
+  // λ̇1 = −W1 q − g_q(q, q̇, U, λ2), ∂g_q/∂U = (∂(Zλ2)/∂q)ᵀ, ∂g_q/∂λ2 = (∂q̈/∂q)ᵀ.
+  jac.block(2 * n, 0, n, n) = -W1s_ - c.dg_dX.block(0, 0, n, n);
+  jac.block(2 * n, n, n, n) = -c.dg_dX.block(0, n, n, n);
+  jac.block(2 * n, 3 * n, n, n) = -c.dqdd_dq.transpose();
+  jac.block(2 * n, 0, n, 4 * n).noalias() -= c.dZlambda_dq.transpose() * dU_;
+  // λ̇2 = −W2 q̇ − λ1 − g_q̇(q, q̇, λ2); g_q̇ does not depend on U.
+  jac.block(3 * n, 0, n, n) = -c.dg_dX.block(n, 0, n, n);
+  jac.block(3 * n, n, n, n) = -W2s_ - c.dg_dX.block(n, n, n, n);
+  jac.block(3 * n, 2 * n, n, n) = -Eigen::MatrixXd::Identity(n, n);
+  jac.block(3 * n, 3 * n, n, n) = -c.dqdd_dqd.transpose();
+  if (exact) {
+    // d/dy of K2_i (R U + Z λ2)_i on saturated rows.
+    Eigen::MatrixXd dHdU_dy = Rs_ * dU_;
+    dHdU_dy.block(0, 0, n, n) += c.dZlambda_dq;
+    dHdU_dy.block(0, 3 * n, n, n) += c.Z;
+    for (int i = 0; i < n; ++i) {
+      if (saturated_(i) != 0) jac.row(3 * n + i) += K2_(i) * dHdU_dy.row(i);
+    }
+  }
+}
+
+void HamiltonianSystem::boundary(const Eigen::VectorXd& ya, const Eigen::VectorXd& yb, Eigen::VectorXd& g,
+                                 Eigen::MatrixXd* dg_dya, Eigen::MatrixXd* dg_dyb) {
+  const int n = n_;
+  g.resize(4 * n);
+  g.segment(0, n) = ya.segment(0, n) - problem_.q0;
+  g.segment(n, n) = ya.segment(n, n) - problem_.qd0;
+  g.segment(2 * n, n) = yb.segment(0, n) - problem_.qf;
+  g.segment(3 * n, n) = yb.segment(n, n) - problem_.qdf;
+  if (dg_dya) {
+    dg_dya->setZero(4 * n, 4 * n);
+    dg_dya->block(0, 0, 2 * n, 2 * n).setIdentity();
+  }
+  if (dg_dyb) {
+    dg_dyb->setZero(4 * n, 4 * n);
+    dg_dyb->block(2 * n, 0, 2 * n, 2 * n).setIdentity();
+  }
+}
+
+ControlValue HamiltonianSystem::control(const Eigen::VectorXd& y) {
+  const int n = n_;
+  computeControl(y.segment(0, n), y.segment(n, n), y.segment(3 * n, n));
+  return {U_, Uplus_, Uminus_, a_, saturated_};
+}
+
+double HamiltonianSystem::hamiltonian(const Eigen::VectorXd& y) {
+  const int n = n_;
+  q_ = y.segment(0, n);
+  qd_ = y.segment(n, n);
+  nu1_ = y.segment(2 * n, n);
+  nu2_ = y.segment(3 * n, n);
+  computeControl(q_, qd_, nu2_);
+  Eigen::VectorXd qdd(n);
+  forwardDynamics(*problem_.model, *workspace_, q_, qd_, U_, problem_.mp, qdd);
+  // Eq. 12: H = L + λᵀ F, in scaled units, times ρ.
+  const double L = 0.5 * q_.dot(W1s_ * q_) + 0.5 * qd_.dot(W2s_ * qd_) + 0.5 * U_.dot(Rs_ * U_);
+  return rho_ * (L + nu1_.dot(qd_) + nu2_.dot(qdd));
+}
+
+Eigen::Vector3d HamiltonianSystem::payloadPosition(const Eigen::VectorXd& q) {
+  forwardKinematics(*problem_.model, workspace_->data(), q);
+  return workspace_->data().payloadPosition;
+}
+
+}  // namespace payload

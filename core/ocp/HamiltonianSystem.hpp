@@ -1,0 +1,69 @@
+#pragma once
+
+// The two-point boundary value problem that Pontryagin's minimum principle makes of the
+// optimal-control problem (Eq. 19–25), as a BvpProblem in y = [X1; X2; ν1; ν2] (4n).
+//
+// The costates are solved for in the scaled form ν = λ/ρ, ρ = the largest diagonal
+// entry of R: dividing every weight by ρ leaves the extremals unchanged and keeps ν of
+// order |D U| instead of |R D U| (1e-3 on the paper's case), which the residual
+// and Newton scalings need. Everything reported outside is in λ = ρ ν.
+
+#include "core/bvp/BvpProblem.hpp"
+#include "core/ocp/OptimalControlProblem.hpp"
+
+#include <memory>
+
+namespace payload {
+
+class DynamicsWorkspace;
+struct CostateTerms;
+
+// The control at one state/costate: Eq. 23/33 with the bounds of Eq. 24.
+struct ControlValue {
+  Eigen::VectorXd U;          // N·m
+  Eigen::VectorXd Uplus;      // N·m
+  Eigen::VectorXd Uminus;     // N·m
+  Eigen::VectorXd unclipped;  // −R⁻¹ Zᵀ λ2, N·m (the switching function against U±)
+  Eigen::VectorXi saturated;  // +1 on U+, −1 on U−, 0 between
+};
+
+class HamiltonianSystem : public bvp::BvpProblem {
+ public:
+  explicit HamiltonianSystem(const OptimalControlProblem& problem);
+  ~HamiltonianSystem() override;
+
+  int dimension() const override { return 4 * n_; }
+  // f(y) (Eq. 19, 20; for the exact formulation with the active bound's derivative) and ∂f/∂y.
+  void evaluate(double t, const Eigen::VectorXd& y, Eigen::VectorXd& f, Eigen::MatrixXd* J) override;
+  // Eq. 25: X(0) = X0, X(tf) = Xf.
+  void boundary(const Eigen::VectorXd& ya, const Eigen::VectorXd& yb, Eigen::VectorXd& g,
+                Eigen::MatrixXd* dg_dya, Eigen::MatrixXd* dg_dyb) override;
+
+  const OptimalControlProblem& problem() const { return problem_; }
+  // ρ: λ = ρ ν.
+  double costateScale() const { return rho_; }
+
+  // The control at y (scaled costates).
+  ControlValue control(const Eigen::VectorXd& y);
+  // H (Eq. 12) at y, in the problem's units (J/s).
+  double hamiltonian(const Eigen::VectorXd& y);
+  // m, world frame: the payload point at configuration q.
+  Eigen::Vector3d payloadPosition(const Eigen::VectorXd& q);
+
+ private:
+  void computeControl(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& nu2);
+
+  OptimalControlProblem problem_;
+  int n_;
+  double rho_;
+  Eigen::MatrixXd W1s_, W2s_, Rs_, RsInverse_;  // weights / ρ
+  Eigen::VectorXd K1_, K2_;
+  std::unique_ptr<DynamicsWorkspace> workspace_;
+  std::unique_ptr<CostateTerms> terms_;
+  // Scratch.
+  Eigen::VectorXd q_, qd_, nu1_, nu2_, N_, a_, U_, Uplus_, Uminus_, Zn_;
+  Eigen::MatrixXd Z_, dU_;
+  Eigen::VectorXi saturated_;
+};
+
+}  // namespace payload

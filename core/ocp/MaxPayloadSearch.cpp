@@ -1,0 +1,100 @@
+#include "core/ocp/MaxPayloadSearch.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+namespace payload {
+
+namespace {
+
+double elapsed(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
+                                   const PayloadSearchOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  PayloadSearchResult out;
+  const std::atomic<bool>* cancel = options.solve.cancel;
+  auto stopped = [&] { return cancel && cancel->load(); };
+
+  auto attempt = [&](double mp, const OcpResult* warm) {
+    OptimalControlProblem p = problem;
+    p.mp = mp;
+    OcpSolveOptions solve = options.solve;
+    solve.timeCap = std::min(solve.timeCap, std::max(1e-3, options.timeCap - elapsed(start)));
+    // Near the limit a failed warm start means the step was too long: halve it rather than
+    // spend the time on a cold start and a continuation.
+    if (warm) solve.coldAfterWarm = false;
+    if (options.onAttempt) options.onAttempt(mp, 0.0);
+    OcpResult r = solveOcp(p, solve, warm);
+    ++out.solves;
+    out.newtonIterations += r.newtonIterations;
+    return r;
+  };
+  auto acceptable = [&](const OcpResult& r) { return r.converged() && r.terminalError <= options.epsilon; };
+
+  // The first payload: cold (with the loosened-limits continuation when needed).
+  double mp = options.mpMin;
+  OcpResult first = attempt(mp, nullptr);
+  if (!acceptable(first)) {
+    out.failedSolves = 1;
+    out.status = stopped() ? "cancelled" : "infeasible";
+    out.message = stopped()
+                      ? "cancelled"
+                      : "no feasible payload: the problem has no solution at mp_min = " + std::to_string(mp) +
+                            " kg (" + first.bvp.message + ")";
+    out.time_s = elapsed(start);
+    return out;
+  }
+  auto keep = [&](OcpResult&& r) {
+    auto shared = std::make_shared<const OcpResult>(std::move(r));
+    out.accepted.push_back(shared->problem.mp);
+    out.runs.push_back(shared);
+    if (options.onAccepted) options.onAccepted(shared);
+  };
+  keep(std::move(first));
+
+  double step = options.step;
+  out.status = "found";
+  while (step >= options.accuracy) {
+    if (stopped()) {
+      out.status = "cancelled";
+      break;
+    }
+    if (elapsed(start) >= options.timeCap) {
+      out.status = "time_cap";
+      break;
+    }
+    if (out.solves >= options.maxSolves) {
+      out.status = "iteration_cap";
+      break;
+    }
+    if (options.onAttempt) options.onAttempt(mp + step, step);
+    OcpResult r = attempt(mp + step, out.runs.back().get());
+    if (acceptable(r)) {
+      mp += step;
+      keep(std::move(r));
+    } else {
+      if (r.bvp.status == bvp::BvpStatus::Cancelled) {
+        out.status = "cancelled";
+        break;
+      }
+      ++out.failedSolves;
+      step *= 0.5;  // the "jump interval" loop k
+    }
+  }
+  out.found = true;
+  out.mpMax = mp;
+  out.saturationFraction = saturationFractions(*out.runs.back());
+  char text[200];
+  std::snprintf(text, sizeof text, "maximum payload %.4g kg (accuracy %.3g kg) after %d solves", mp,
+                options.accuracy, out.solves);
+  out.message = out.status == "found" ? text : out.status + ": stopped early; " + text;
+  out.time_s = elapsed(start);
+  return out;
+}
+
+}  // namespace payload

@@ -1,0 +1,61 @@
+#pragma once
+
+// Solving one optimal-control problem, never from a user-supplied guess:
+//  1. warm: from a previous solution (any problem of the same arm), when one is given;
+//  2. cold: from the smooth path between the endpoints with zero costates;
+//  3. continuation: with the motor limits loosened until inactive (τs ×100, ωm ×180),
+//     then tightened geometrically to the real motors, each step warm-started.
+// The first that converges is returned; when all fail, the last attempt's result.
+
+#include "core/ocp/OcpResult.hpp"
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace payload {
+
+struct OcpProgress {
+  std::string stage;         // "warm", "cold", "continuation", or a caller's stage
+  int continuationStep = 0;  // accepted steps so far
+  double parameter = 0.0;    // continuation parameter, 0 → 1
+  int newtonIteration = 0;   // within the current BVP solve
+  double correction = 0.0;   // scaled Newton correction
+  double residual = -1.0;    // largest interval residual of the last mesh check
+  int nodes = 0;
+  const Eigen::VectorXd* t = nullptr;  // current mesh and iterate (scaled costates); valid
+  const Eigen::MatrixXd* y = nullptr;  // only during the callback
+};
+
+struct OcpSolveOptions {
+  double tol = 1e-3;
+  double absTol = 1e-6;
+  int nodeCap = 2000;
+  int initialNodes = 41;
+  int maxNewtonIterations = 150;  // per BVP solve
+  double timeCap = 60.0;          // s, per call of solveOcp (all attempts)
+  bool continuation = true;       // try the loosened-limits path when the cold start fails
+  bool coldAfterWarm = true;      // try a cold start when a warm one fails
+  int maxContinuationSteps = 200;
+  const std::atomic<bool>* cancel = nullptr;
+  std::function<void(const OcpProgress&)> progress;
+};
+
+struct SolverSettings;
+OcpSolveOptions solveOptionsFrom(const SolverSettings& settings);
+
+OcpResult solveOcp(const OptimalControlProblem& problem, const OcpSolveOptions& options,
+                   const OcpResult* warm = nullptr);
+
+// Carries a solved problem `from` to `target` (same arm): warm start first; if that
+// fails, a continuation on θ ∈ [0, 1] over the blend (1 − θ)·from + θ·target of every
+// numeric setting (weights, endpoints, tf, mp, motor scales) with adaptive steps.
+OcpResult solveFrom(const OcpResult& from, const OptimalControlProblem& target,
+                    const OcpSolveOptions& options);
+
+// (1 − θ)·a + θ·b of every numeric setting; the formulation and model are b's.
+OptimalControlProblem blendProblems(const OptimalControlProblem& a, const OptimalControlProblem& b,
+                                    double theta);
+
+}  // namespace payload

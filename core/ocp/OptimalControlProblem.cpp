@@ -1,0 +1,78 @@
+#include "core/ocp/OptimalControlProblem.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace payload {
+
+namespace {
+
+// Degrees for revolute joints, metres for prismatic ones, into SI.
+Eigen::VectorXd toSi(const std::vector<double>& values, const RobotModel& model) {
+  const int n = model.dof();
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n && i < static_cast<int>(values.size()); ++i) {
+    const bool prismatic = model.joints[static_cast<size_t>(i)].type == JointType::Prismatic;
+    out(i) = prismatic ? values[static_cast<size_t>(i)]
+                       : values[static_cast<size_t>(i)] * std::numbers::pi / 180.0;
+  }
+  return out;
+}
+
+}  // namespace
+
+OptimalControlProblem problemFromProject(const Project& project, std::shared_ptr<const RobotModel> model,
+                                         std::vector<std::string>* log) {
+  if (!model) throw ProjectError("problemFromProject: no model");
+  const int n = model->dof();
+  validateForJoints(project, n);
+  const std::string source = project.sourceFile.empty() ? std::string("project") : project.sourceFile;
+
+  OptimalControlProblem p;
+  p.stallTorque.resize(n);
+  p.noLoadSpeed.resize(n);
+  for (const auto& entry : project.motors) {
+    bool found = false;
+    for (const auto& j : model->joints) found = found || j.name == entry.first;
+    if (!found)
+      throw ProjectError(source + ": motors." + entry.first + ": the arm has no moving joint of that name");
+  }
+  for (int i = 0; i < n; ++i) {
+    const Joint& joint = model->joints[static_cast<size_t>(i)];
+    const auto entry = project.motors.find(joint.name);
+    if (entry != project.motors.end()) {
+      p.stallTorque(i) = entry->second.stallTorque;
+      p.noLoadSpeed(i) = entry->second.noLoadSpeed;
+      continue;
+    }
+    if (!(joint.effort > 0.0) || !(joint.velocity > 0.0) || !std::isfinite(joint.effort) ||
+        !std::isfinite(joint.velocity)) {
+      throw ProjectError(
+          source + ": motors." + joint.name +
+          ": no motor entry, and the URDF gives no positive <limit effort> and <limit velocity>");
+    }
+    p.stallTorque(i) = joint.effort;
+    p.noLoadSpeed(i) = joint.velocity;
+    if (log) {
+      log->push_back("joint " + joint.name +
+                     ": no motor entry in the project, using the URDF limits: stall torque " +
+                     std::to_string(joint.effort) + ", no-load speed " + std::to_string(joint.velocity));
+    }
+  }
+  p.q0 = toSi(project.task.q0Degrees, *model);
+  p.qf = toSi(project.task.qfDegrees, *model);
+  p.qd0 = toSi(project.task.qd0Degrees, *model);
+  p.qdf = toSi(project.task.qdfDegrees, *model);
+  p.tf = project.task.tf;
+  p.W1 = project.weights.W1.matrix(n, "weights.W1");
+  p.W2 = project.weights.W2.matrix(n, "weights.W2");
+  p.R = project.weights.R.matrix(n, "weights.R");
+  p.Wp = project.weights.Wp.matrix(n, "weights.Wp");
+  p.Wv = project.weights.Wv.matrix(n, "weights.Wv");
+  p.mp = project.mp;
+  p.costates = project.solver.costates;
+  p.model = std::move(model);
+  return p;
+}
+
+}  // namespace payload
