@@ -1,2 +1,6 @@
-target_sources(
-    payload_core PRIVATE BvpSolution.cpp CollocationSystem.cpp CollocationSolver.cpp MeshRefinement.cpp)
+target_sources(payload_core PRIVATE
+  BvpSolution.cpp
+  CollocationSystem.cpp
+  CollocationSolver.cpp
+  MeshRefinement.cpp
+)

@@ -1,1 +1,3 @@
-target_sources(payload_core PRIVATE Project.cpp)
+target_sources(payload_core PRIVATE
+  Project.cpp
+)

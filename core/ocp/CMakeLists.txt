@@ -1,2 +1,7 @@
-target_sources(payload_core PRIVATE HamiltonianSystem.cpp MaxPayloadSearch.cpp OcpResult.cpp OcpSolver
-                   .cpp OptimalControlProblem.cpp)
+target_sources(payload_core PRIVATE
+  HamiltonianSystem.cpp
+  MaxPayloadSearch.cpp
+  OcpResult.cpp
+  OcpSolver.cpp
+  OptimalControlProblem.cpp
+)
