@@ -4,3 +4,16 @@ payload_add_gtest(core_dynamics_tests core
   test_derivatives.cpp
   test_energy.cpp
 )
+
+# orocos-kdl as an independent peer (test-only dependency, never linked into payload_core).
+find_package(orocos_kdl REQUIRED)
+payload_add_gtest(core_dynamics_kdl_tests core
+  test_kdl_peer.cpp
+)
+target_include_directories(core_dynamics_kdl_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(core_dynamics_kdl_tests PRIVATE ${orocos_kdl_LIBRARIES})
+
+# Counts heap allocations in the hot path (replaces the global operator new).
+payload_add_gtest(core_dynamics_alloc_tests core
+  test_no_allocation.cpp
+)
