@@ -2,4 +2,5 @@ target_sources(payload_core PRIVATE
   PlanarTwoLink.cpp
   UrdfLoader.cpp
   MotorData.cpp
+  Mesh.cpp
 )

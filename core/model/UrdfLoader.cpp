@@ -154,6 +154,7 @@ class ChainBuilder {
 
     for (size_t i = 0; i < model.joints.size(); ++i) model.bodies.push_back(finishBody(i, model.joints[i]));
     model.payloadOffset = bodyToLink * options_.payloadOffset;  // m, tip body frame
+    chain.visuals = std::move(visuals_);
     return chain;
   }
 
@@ -232,6 +233,7 @@ class ChainBuilder {
                                 const Eigen::Isometry3d& bodyToLink, std::vector<LinkFrame>& frames) {
     frames.push_back({link.name, body, bodyToLink});
     addInertial(link, body, bodyToLink);
+    addVisuals(link);
     for (const auto& child : link.child_joints) {
       if (child.get() == chainJoint) continue;
       const std::string moving = firstMovingJoint(urdf_, *child);
@@ -244,6 +246,52 @@ class ChainBuilder {
       const Eigen::Isometry3d origin =
           toIsometry(child->parent_to_joint_origin_transform, jointWhere(*child));
       addLinkWithFixedSubtrees(*childLink, nullptr, body, bodyToLink * origin, frames);
+    }
+  }
+
+  void addVisuals(const urdf::Link& link) {
+    Eigen::Vector3d extent = Eigen::Vector3d::Zero();
+    if (!link.child_joints.empty()) {
+      const auto& p = link.child_joints.front()->parent_to_joint_origin_transform.position;
+      extent = Eigen::Vector3d(p.x, p.y, p.z);
+      if (!extent.allFinite()) extent.setZero();
+    }
+    for (const auto& visual : link.visual_array) {
+      if (!visual || !visual->geometry) continue;
+      UrdfVisual out;
+      out.link = link.name;
+      out.linkToVisual = toIsometry(visual->origin, linkWhere(link.name) + " <visual>");
+      out.linkExtent = extent;
+      const auto& geometry = *visual->geometry;
+      switch (geometry.type) {
+        case urdf::Geometry::MESH: {
+          const auto& mesh = static_cast<const urdf::Mesh&>(geometry);
+          out.shape = UrdfVisual::Shape::Mesh;
+          out.filename = mesh.filename;
+          out.scale = Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+          break;
+        }
+        case urdf::Geometry::BOX: {
+          const auto& box = static_cast<const urdf::Box&>(geometry);
+          out.shape = UrdfVisual::Shape::Box;
+          out.size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+          out.shape = UrdfVisual::Shape::Cylinder;
+          out.radius = cylinder.radius;
+          out.length = cylinder.length;
+          break;
+        }
+        case urdf::Geometry::SPHERE:
+          out.shape = UrdfVisual::Shape::Sphere;
+          out.radius = static_cast<const urdf::Sphere&>(geometry).radius;
+          break;
+        default:
+          continue;
+      }
+      visuals_.push_back(std::move(out));
     }
   }
 
@@ -299,6 +347,7 @@ class ChainBuilder {
   std::string source_;
   const UrdfOptions& options_;
   std::vector<BodyAccumulator> accumulators_;
+  std::vector<UrdfVisual> visuals_;
 };
 
 }  // namespace

@@ -37,10 +37,27 @@ struct LinkFrame {
   Eigen::Isometry3d bodyToLink = Eigen::Isometry3d::Identity();  // body frame → link frame
 };
 
-// The model plus the link → body map (used to place visuals; also handy for drawing).
+// One URDF <visual> element, as written (geometry not loaded; see core/model/Mesh.hpp).
+struct UrdfVisual {
+  enum class Shape { Mesh, Box, Cylinder, Sphere };
+  std::string link;
+  Eigen::Isometry3d linkToVisual = Eigen::Isometry3d::Identity();  // <visual><origin>
+  Shape shape = Shape::Box;
+  std::string filename;                             // Mesh: as written in the URDF
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();  // Mesh: per-axis scale
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();   // Box: edges, m
+  double radius = 0.0;                              // Cylinder, Sphere: m
+  double length = 0.0;                              // Cylinder: along its z, m
+  // m, link frame: from the link origin to its first child joint (zero for a leaf); the
+  // direction a fallback shape is drawn along.
+  Eigen::Vector3d linkExtent = Eigen::Vector3d::Zero();
+};
+
+// The model plus the link → body map and the visuals (used to draw the arm).
 struct UrdfChain {
   RobotModel model;
-  std::vector<LinkFrame> links;  // every link of the root→tip path and its fixed side subtrees
+  std::vector<LinkFrame> links;     // every link of the root→tip path and its fixed side subtrees
+  std::vector<UrdfVisual> visuals;  // the <visual> elements of those links
 };
 
 RobotModel loadUrdfFile(const std::string& path, const UrdfOptions& options = {});

@@ -6,4 +6,5 @@ payload_add_gtest(core_urdf_tests core
   test_urdf_models.cpp
   test_bad_urdf.cpp
   test_motor_data.cpp
+  test_mesh.cpp
 )
