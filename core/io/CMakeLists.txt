@@ -1,3 +1,5 @@
 target_sources(payload_core PRIVATE
+  AtomicFile.cpp
   Project.cpp
+  TrajectoryCsv.cpp
 )

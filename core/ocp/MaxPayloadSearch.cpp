@@ -20,6 +20,7 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
   const std::atomic<bool>* cancel = options.solve.cancel;
   auto stopped = [&] { return cancel && cancel->load(); };
 
+  auto acceptable = [&](const OcpResult& r) { return r.converged() && r.terminalError <= options.epsilon; };
   auto attempt = [&](double mp, const OcpResult* warm) {
     OptimalControlProblem p = problem;
     p.mp = mp;
@@ -28,13 +29,12 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
     // Near the limit a failed warm start means the step was too long: halve it rather than
     // spend the time on a cold start and a continuation.
     if (warm) solve.coldAfterWarm = false;
-    if (options.onAttempt) options.onAttempt(mp, 0.0);
     OcpResult r = solveOcp(p, solve, warm);
     ++out.solves;
     out.newtonIterations += r.newtonIterations;
+    if (options.onTried) options.onTried(r, acceptable(r));
     return r;
   };
-  auto acceptable = [&](const OcpResult& r) { return r.converged() && r.terminalError <= options.epsilon; };
 
   // The first payload: cold (with the loosened-limits continuation when needed).
   double mp = options.mpMin;
@@ -72,7 +72,6 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
       out.status = "iteration_cap";
       break;
     }
-    if (options.onAttempt) options.onAttempt(mp + step, step);
     OcpResult r = attempt(mp + step, out.runs.back().get());
     if (acceptable(r)) {
       mp += step;

@@ -26,8 +26,8 @@ struct PayloadSearchOptions {
   OcpSolveOptions solve;  // per payload (its cancel flag and progress are used too)
   // Called with each accepted payload's solution as it is found.
   std::function<void(const std::shared_ptr<const OcpResult>&)> onAccepted;
-  // Called before each attempt: payload tried (kg), current step (kg).
-  std::function<void(double mp, double step)> onAttempt;
+  // Called after each attempt with its result and whether the payload was accepted.
+  std::function<void(const OcpResult&, bool accepted)> onTried;
 };
 
 struct PayloadSearchResult {

@@ -1,0 +1,240 @@
+#include "app/cli/SolveCommands.hpp"
+
+#include "core/bvp/BvpSolution.hpp"
+#include "core/io/AtomicFile.hpp"
+#include "core/io/Project.hpp"
+#include "core/io/TrajectoryCsv.hpp"
+#include "core/model/UrdfLoader.hpp"
+#include "core/ocp/MaxPayloadSearch.hpp"
+#include "core/ocp/OcpSolver.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace payload::cli {
+
+namespace {
+
+using nlohmann::json;
+
+struct SolveArguments {
+  std::string project;
+  std::vector<std::string> overrides;
+  std::string csv;
+  int samples = 201;
+  bool json = false;
+};
+
+class UsageError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+SolveArguments parse(const Arguments& args, const char* verb) {
+  SolveArguments out;
+  for (size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    auto value = [&](const char* flag) -> std::string {
+      if (k + 1 >= args.size()) throw UsageError(std::string(flag) + " needs a value");
+      return args[++k];
+    };
+    if (a == "--set")
+      out.overrides.push_back(value("--set"));
+    else if (a.rfind("--set=", 0) == 0)
+      out.overrides.push_back(a.substr(6));
+    else if (a == "--csv")
+      out.csv = value("--csv");
+    else if (a == "--json")
+      out.json = true;
+    else if (a == "--samples") {
+      const std::string text = value("--samples");
+      try {
+        size_t used = 0;
+        out.samples = std::stoi(text, &used);
+        if (used != text.size() || out.samples < 2 || out.samples > 1000000)
+          throw std::invalid_argument(text);
+      } catch (const std::exception&) {
+        throw UsageError("--samples needs a whole number from 2 to 1000000, got '" + text + "'");
+      }
+    } else if (a == "-h" || a == "--help") {
+      std::printf(
+          "Usage: payload-cli %s PROJECT [--set KEY=VALUE]... [--csv FILE] [--samples N] [--json]\n"
+          "  --set KEY=VALUE  override a project key by its dotted path, VALUE in JSON\n"
+          "                   (e.g. --set weights.W2=0.05 --set task.q0=[30,-90] --set "
+          "solver.costates=exact)\n"
+          "  --csv FILE       write the trajectory (uniform grid of --samples points, default 201)\n"
+          "  --json           print one JSON object on stdout; progress goes to stderr\n",
+          verb);
+      throw UsageError("");
+    } else if (!a.empty() && a[0] == '-')
+      throw UsageError("unknown option '" + a + "'");
+    else if (out.project.empty())
+      out.project = a;
+    else
+      throw UsageError("one project file only (got '" + out.project + "' and '" + a + "')");
+  }
+  if (out.project.empty())
+    throw UsageError(std::string("usage: payload-cli ") + verb + " PROJECT [options] (see --help)");
+  return out;
+}
+
+struct Loaded {
+  Project project;
+  OptimalControlProblem problem;
+};
+
+Loaded load(const SolveArguments& a) {
+  Loaded out;
+  out.project = loadProjectFile(a.project, a.overrides);
+  UrdfOptions urdf;
+  urdf.tipLink = out.project.tipLink;
+  urdf.payloadOffset = out.project.payloadOffset;
+  urdf.gravity = out.project.gravity;
+  auto model = std::make_shared<const RobotModel>(loadUrdfFile(out.project.urdfPath, urdf));
+  std::vector<std::string> log;
+  out.problem = problemFromProject(out.project, model, &log);
+  for (const auto& line : log) std::fprintf(stderr, "note: %s\n", line.c_str());
+  if (out.project.solver.method == SolverMethod::Shooting) {
+    throw std::invalid_argument("solver.method: \"shooting\" is not available yet; use \"collocation\"");
+  }
+  return out;
+}
+
+json statsJson(const OcpResult& r) {
+  return {{"newton_iterations", r.newtonIterations},
+          {"jacobian_evaluations", r.jacobianEvaluations},
+          {"mesh_points", r.bvp.nodes()},
+          {"max_residual", r.bvp.stats.maxResidual},
+          {"terminal_error", r.terminalError},
+          {"bvp_solves", r.solves},
+          {"start", r.start},
+          {"continuation_steps", r.continuationSteps}};
+}
+
+void writeCsv(const SolveArguments& a, const OcpResult& r) {
+  if (a.csv.empty()) return;
+  writeFileAtomically(a.csv, trajectoryCsv(r, a.samples));
+  std::fprintf(stderr, "wrote %s (%d samples)\n", a.csv.c_str(), a.samples);
+}
+
+void printJson(const json& j) { std::printf("%s\n", j.dump().c_str()); }
+
+int runGuarded(const Arguments& args, const char* verb, int (*body)(const SolveArguments&)) {
+  SolveArguments a;
+  try {
+    a = parse(args, verb);
+  } catch (const UsageError& error) {
+    if (error.what()[0] == '\0') return 0;  // --help
+    std::fprintf(stderr, "payload-cli %s: %s\n", verb, error.what());
+    return 2;
+  }
+  try {
+    return body(a);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "payload-cli %s: %s\n", verb, error.what());
+    return 2;
+  }
+}
+
+int solveBody(const SolveArguments& a) {
+  const Loaded l = load(a);
+  OcpSolveOptions options = solveOptionsFrom(l.project.solver);
+  int lastStep = -1;
+  std::string lastStage;
+  options.progress = [&](const OcpProgress& p) {
+    if (p.stage != lastStage || p.continuationStep != lastStep) {
+      std::fprintf(stderr, "%s%s", lastStage.empty() ? "" : "\n", p.stage.c_str());
+      if (p.stage == "continuation")
+        std::fprintf(stderr, " step %d (θ = %.3f)", p.continuationStep, p.parameter);
+      std::fprintf(stderr, ":");
+      lastStage = p.stage;
+      lastStep = p.continuationStep;
+    }
+    std::fprintf(stderr, " %d", p.nodes);
+  };
+  const OcpResult r = solveOcp(l.problem, options);
+  std::fprintf(stderr, "%s%s: %s\n", lastStage.empty() ? "" : "\n", bvp::statusName(r.bvp.status),
+               r.bvp.message.c_str());
+  const bool ok = r.converged() && r.terminalError <= l.project.solver.epsilon;
+  if (r.converged()) writeCsv(a, r);
+  if (a.json) {
+    json j = {{"status", ok ? "converged" : bvp::statusName(r.bvp.status)},
+              {"message", r.bvp.message},
+              {"mp", l.problem.mp},
+              {"costates", l.project.solver.costates == CostateFormulation::Exact ? "exact" : "paper"},
+              {"time_s", r.time_s}};
+    j.update(statsJson(r));
+    if (r.converged()) {
+      const Eigen::VectorXd fraction = saturationFractions(r);
+      j["saturation_fraction"] = std::vector<double>(fraction.data(), fraction.data() + fraction.size());
+    }
+    printJson(j);
+  } else {
+    std::printf(
+        "status: %s\nmp: %g kg\nNewton iterations: %d\nmesh points: %d\nterminal error (Eq. 26): %.3g\ntime: "
+        "%.4f s\n",
+        ok ? "converged" : bvp::statusName(r.bvp.status), l.problem.mp, r.newtonIterations, r.bvp.nodes(),
+        r.terminalError, r.time_s);
+  }
+  return ok ? 0 : 1;
+}
+
+int maxPayloadBody(const SolveArguments& a) {
+  const Loaded l = load(a);
+  const SolverSettings& s = l.project.solver;
+  PayloadSearchOptions options;
+  options.mpMin = s.mpMin;
+  options.step = s.step;
+  options.accuracy = s.payloadAccuracy;
+  options.epsilon = s.epsilon;
+  options.timeCap = s.searchTimeCap;
+  options.solve = solveOptionsFrom(s);
+  options.onTried = [](const OcpResult& r, bool accepted) {
+    std::fprintf(stderr, "mp = %.5g kg: %s (%d nodes, %d Newton, %.1f ms)\n", r.problem.mp,
+                 accepted ? "accepted" : bvp::statusDescription(r.bvp.status), r.bvp.nodes(),
+                 r.newtonIterations, 1e3 * r.time_s);
+  };
+  const PayloadSearchResult result = findMaxPayload(l.problem, options);
+  std::fprintf(stderr, "%s\n", result.message.c_str());
+  const auto final = result.final();
+  if (final) writeCsv(a, *final);
+  if (a.json) {
+    json j = {{"status", result.status},
+              {"message", result.message},
+              {"mp_max", result.found ? json(result.mpMax) : json(nullptr)},
+              {"accepted", result.accepted},
+              {"costates", s.costates == CostateFormulation::Exact ? "exact" : "paper"},
+              {"solves", result.solves},
+              {"failed_solves", result.failedSolves},
+              {"newton_iterations", result.newtonIterations},
+              {"time_s", result.time_s}};
+    if (final) {
+      j["mesh_points"] = final->bvp.nodes();
+      j["terminal_error"] = final->terminalError;
+      j["saturation_fraction"] =
+          std::vector<double>(result.saturationFraction.data(),
+                              result.saturationFraction.data() + result.saturationFraction.size());
+    }
+    printJson(j);
+  } else {
+    std::printf("status: %s\n", result.status.c_str());
+    if (result.found) std::printf("mp_max: %.5g kg\n", result.mpMax);
+    std::printf("solves: %d (%d failed)\ntime: %.3f s\n", result.solves, result.failedSolves, result.time_s);
+    for (int i = 0; i < result.saturationFraction.size(); ++i) {
+      std::printf("motor %d on a limit: %.1f %% of the motion\n", i + 1,
+                  100.0 * result.saturationFraction(i));
+    }
+  }
+  return result.found && result.status == "found" ? 0 : 1;
+}
+
+}  // namespace
+
+int runSolveCommand(const Arguments& args) { return runGuarded(args, "solve", solveBody); }
+int runMaxPayloadCommand(const Arguments& args) { return runGuarded(args, "maxpayload", maxPayloadBody); }
+
+}  // namespace payload::cli
