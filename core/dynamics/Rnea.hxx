@@ -29,7 +29,9 @@ void rnea(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX
     V3& p = data.prel[k];
     jointTransform(jc, q(i), R, p);
     // Acceleration of this body's origin as a point of the parent, parent frame.
-    const V3 aO = aPrev + cross(alPrev, p) + cross(wPrev, cross(wPrev, p));
+    // (p is constant for a revolute joint: keep it in double, it halves those products' cost.)
+    const V3 aO = jc.prismatic ? V3(aPrev + cross(alPrev, p) + cross(wPrev, cross(wPrev, p)))
+                               : V3(aPrev + crossVC(alPrev, jc.p0) + cross(wPrev, crossVC(wPrev, jc.p0)));
     V3 w = mulT(R, wPrev);
     V3 al = mulT(R, alPrev);
     V3 a = mulT(R, aO);
@@ -61,7 +63,8 @@ void rnea(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX
     if (i > 0) {
       const V3 f = mul(data.Rrel[k], data.force[k]);
       data.force[k - 1] += f;
-      data.moment[k - 1] += mul(data.Rrel[k], data.moment[k]) + cross(data.prel[k], f);
+      data.moment[k - 1] +=
+          mul(data.Rrel[k], data.moment[k]) + (jc.prismatic ? cross(data.prel[k], f) : crossCV(jc.p0, f));
     }
   }
 }
