@@ -98,9 +98,6 @@ Loaded load(const SolveArguments& a) {
   std::vector<std::string> log;
   out.problem = problemFromProject(out.project, model, &log);
   for (const auto& line : log) std::fprintf(stderr, "note: %s\n", line.c_str());
-  if (out.project.solver.method == SolverMethod::Shooting) {
-    throw std::invalid_argument("solver.method: \"shooting\" is not available yet; use \"collocation\"");
-  }
   return out;
 }
 

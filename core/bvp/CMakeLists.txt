@@ -3,4 +3,6 @@ target_sources(payload_core PRIVATE
   CollocationSystem.cpp
   CollocationSolver.cpp
   MeshRefinement.cpp
+  ShootingIntegrator.cpp
+  ShootingSolver.cpp
 )

@@ -23,9 +23,18 @@ std::string format(const char* pattern, double a, double b = 0.0) {
 }
 
 // Componentwise scale of the unknowns for the Newton correction: each component of y by
-// its own largest magnitude on the mesh, so small costates count as much as large angles.
-Eigen::VectorXd componentScale(const Eigen::MatrixXd& Y, double absTol) {
-  return Y.cwiseAbs().rowwise().maxCoeff().array().max(absTol).matrix();
+// its own largest magnitude on the mesh (or of the step, while the component is still
+// near zero, as costates are on a cold start), so small costates count as much as large
+// angles.
+Eigen::VectorXd componentScale(const Eigen::MatrixXd& Y, const Eigen::VectorXd& step, double absTol) {
+  const int d = static_cast<int>(Y.rows());
+  const Eigen::Map<const Eigen::MatrixXd> blocks(step.data(), d, step.size() / d);
+  const Eigen::ArrayXd fromY = Y.cwiseAbs().rowwise().maxCoeff().array();
+  const Eigen::ArrayXd fromStep = blocks.cwiseAbs().rowwise().maxCoeff().array();
+  // A component that stays near zero (a joint that does not move, a costate the first
+  // step barely sets) must not dominate the merit: floor at a thousandth of the largest.
+  const Eigen::ArrayXd scale = fromY.max(fromStep);
+  return scale.max(std::max(absTol, 1e-3 * scale.maxCoeff())).matrix();
 }
 
 double scaledMax(const Eigen::VectorXd& step, const Eigen::VectorXd& scale) {
@@ -97,7 +106,9 @@ void Solver::report(int meshIteration, double correction, const Eigen::VectorXd&
 // accepted when it falls below (1 − 2ασ)·‖Δ‖², σ = 0.2, halving α at most five times.
 Solver::NewtonOutcome Solver::newton(CollocationSystem& system, Eigen::MatrixXd& Y, int meshIteration) {
   constexpr double kSigma = 0.2;
-  constexpr int kMaxHalvings = 5;
+  constexpr int kMaxHalvings = 6;
+  constexpr int kMaxWeakSteps = 30;
+  int weakSteps = 0;
   const double tolerance = 0.1 * options_.relTol;
   const int d = system.dimension();
   Eigen::VectorXd residual, trialResidual;
@@ -109,7 +120,7 @@ Solver::NewtonOutcome Solver::newton(CollocationSystem& system, Eigen::MatrixXd&
     if (!system.factored()) return NewtonOutcome::Singular;
     const Eigen::VectorXd step = -system.solve(residual);
     if (!step.allFinite()) return NewtonOutcome::Singular;
-    const Eigen::VectorXd scale = componentScale(Y, options_.absTol);
+    const Eigen::VectorXd scale = componentScale(Y, step, options_.absTol);
     const double stepNorm2 = scaledSquaredNorm(step, scale);
     const double correction = scaledMax(step, scale);
     ++stats_.newtonIterations;
@@ -121,24 +132,35 @@ Solver::NewtonOutcome Solver::newton(CollocationSystem& system, Eigen::MatrixXd&
       return NewtonOutcome::Converged;
     }
 
-    double alpha = 1.0;
+    // Armijo on the merit; when no trial passes, the trial with the smallest merit is
+    // taken if it is below the current one, ‖Δ‖² (a weak step); else Newton has failed.
+    double alpha = 1.0, bestAlpha = 0.0, bestMerit = stepNorm2;
     bool accepted = false;
     double nextCorrection = correction;
     for (int halving = 0; halving <= kMaxHalvings; ++halving) {
       trial = Y + alpha * Eigen::Map<const Eigen::MatrixXd>(step.data(), d, Y.cols());
       if (system.evaluate(trial, trialResidual, false)) {
         const Eigen::VectorXd next = system.solve(trialResidual);
-        if (next.allFinite() && scaledSquaredNorm(next, scale) <= (1.0 - 2.0 * alpha * kSigma) * stepNorm2) {
+        const double merit = next.allFinite() ? scaledSquaredNorm(next, scale) : INFINITY;
+        if (merit <= (1.0 - 2.0 * alpha * kSigma) * stepNorm2) {
           accepted = true;
           nextCorrection = scaledMax(next, scale);
           break;
+        }
+        if (merit < bestMerit) {
+          bestMerit = merit;
+          bestAlpha = alpha;
         }
       }
       alpha *= 0.5;
     }
     if (!accepted) {
-      report(meshIteration, correction, system.mesh(), Y);
-      return NewtonOutcome::Failed;
+      if (bestAlpha == 0.0 || ++weakSteps > kMaxWeakSteps) {
+        report(meshIteration, correction, system.mesh(), Y);
+        return NewtonOutcome::Failed;
+      }
+      alpha = bestAlpha;
+      trial = Y + alpha * Eigen::Map<const Eigen::MatrixXd>(step.data(), d, Y.cols());
     }
     Y = trial;
     report(meshIteration, alpha * correction, system.mesh(), Y);

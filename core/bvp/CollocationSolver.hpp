@@ -32,7 +32,7 @@ struct CollocationOptions {
   double absTol = 1e-6;           // residual threshold, absolute
   int maxNodes = 2000;            // node cap: fail fast when refinement runs away
   int maxNewtonIterations = 150;  // total over all meshes
-  int maxNewtonPerMesh = 10;
+  int maxNewtonPerMesh = 40;
   int maxMeshIterations = 40;
   int maxFailedMeshes = 2;  // consecutive meshes on which Newton fails before giving up
   double maxTime_s = 60.0;  // wall-time cap, s

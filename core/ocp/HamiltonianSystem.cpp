@@ -18,7 +18,13 @@ HamiltonianSystem::HamiltonianSystem(const OptimalControlProblem& problem)
   RsInverse_ = Rs_.inverse();
   K1_ = problem_.K1();
   K2_ = problem_.K2();
-  workspace_ = std::make_unique<DynamicsWorkspace>(*problem_.model);
+  model_ = problem_.model;
+  if (problem_.gravityScale != 1.0) {
+    auto scaled = std::make_shared<RobotModel>(*problem_.model);
+    scaled->gravity *= problem_.gravityScale;
+    model_ = scaled;
+  }
+  workspace_ = std::make_unique<DynamicsWorkspace>(*model_);
   terms_ = std::make_unique<CostateTerms>(n_);
   for (Eigen::VectorXd* v : {&q_, &qd_, &nu1_, &nu2_, &N_, &a_, &U_, &Uplus_, &Uminus_, &Zn_}) v->resize(n_);
   Z_.resize(n_, n_);
@@ -34,7 +40,7 @@ void HamiltonianSystem::computeControl(const Eigen::VectorXd& q, const Eigen::Ve
   Uplus_ = K1_ - K2_.cwiseProduct(qd);
   Uminus_ = -K1_ - K2_.cwiseProduct(qd);
   // Eq. 21/23: the unconstrained minimiser −R⁻¹ Zᵀ λ2 (Z symmetric), clipped to the bounds.
-  forwardDynamicsNZ(*problem_.model, *workspace_, q, qd, problem_.mp, N_, Z_);
+  forwardDynamicsNZ(*model_, *workspace_, q, qd, problem_.mp, N_, Z_);
   Zn_.noalias() = Z_ * nu2;
   a_.noalias() = -RsInverse_ * Zn_;
   for (int i = 0; i < n_; ++i) {
@@ -59,7 +65,7 @@ void HamiltonianSystem::evaluate(double, const Eigen::VectorXd& y, Eigen::Vector
   nu2_ = y.segment(3 * n, n);
   computeControl(q_, qd_, nu2_);
   CostateTerms& c = *terms_;
-  costateTerms(*problem_.model, *workspace_, q_, qd_, U_, nu2_, problem_.mp, c, J != nullptr);
+  costateTerms(*model_, *workspace_, q_, qd_, U_, nu2_, problem_.mp, c, J != nullptr);
 
   // Eq. 19: Ẋ1 = X2, Ẋ2 = N + Z U.
   f.resize(4 * n);
@@ -151,14 +157,14 @@ double HamiltonianSystem::hamiltonian(const Eigen::VectorXd& y) {
   nu2_ = y.segment(3 * n, n);
   computeControl(q_, qd_, nu2_);
   Eigen::VectorXd qdd(n);
-  forwardDynamics(*problem_.model, *workspace_, q_, qd_, U_, problem_.mp, qdd);
+  forwardDynamics(*model_, *workspace_, q_, qd_, U_, problem_.mp, qdd);
   // Eq. 12: H = L + λᵀ F, in scaled units, times ρ.
   const double L = 0.5 * q_.dot(W1s_ * q_) + 0.5 * qd_.dot(W2s_ * qd_) + 0.5 * U_.dot(Rs_ * U_);
   return rho_ * (L + nu1_.dot(qd_) + nu2_.dot(qdd));
 }
 
 Eigen::Vector3d HamiltonianSystem::payloadPosition(const Eigen::VectorXd& q) {
-  forwardKinematics(*problem_.model, workspace_->data(), q);
+  forwardKinematics(*model_, workspace_->data(), q);
   return workspace_->data().payloadPosition;
 }
 

@@ -54,6 +54,7 @@ class HamiltonianSystem : public bvp::BvpProblem {
   void computeControl(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& nu2);
 
   OptimalControlProblem problem_;
+  std::shared_ptr<const RobotModel> model_;  // problem_.model, or a copy with scaled gravity
   int n_;
   double rho_;
   Eigen::MatrixXd W1s_, W2s_, Rs_, RsInverse_;  // weights / ρ

@@ -1,6 +1,9 @@
 #include "core/ocp/OcpSolver.hpp"
 
 #include "core/bvp/CollocationSolver.hpp"
+#include "core/bvp/ShootingSolver.hpp"
+#include "core/dynamics/DynamicsWorkspace.hpp"
+#include "core/dynamics/ForwardDynamics.hpp"
 #include "core/io/Project.hpp"
 #include "core/ocp/HamiltonianSystem.hpp"
 
@@ -36,6 +39,44 @@ void coldGuess(const OptimalControlProblem& p, int nodes, Eigen::VectorXd& t, Ei
   }
 }
 
+// A second cold guess: the same path with costates that make it consistent. The torque
+// the path needs, U = D q̈ + C + G by inverse dynamics, is what the unsaturated control
+// law −R⁻¹Zᵀλ2 gives when λ2 = −D R U (Z = D⁻¹); λ1 then follows from the λ2 equation
+// (Eq. 20), λ1 = −λ̇2 − W2 q̇ − (∂N/∂q̇)ᵀλ2, with λ̇2 from the mesh (scaled costates ν = λ/ρ).
+void inverseDynamicsGuess(const OptimalControlProblem& p, int nodes, Eigen::VectorXd& t, Eigen::MatrixXd& y) {
+  const int n = p.dof();
+  coldGuess(p, nodes, t, y);
+  HamiltonianSystem system(p);
+  const double rho = system.costateScale();
+  const Eigen::MatrixXd Rs = p.R / rho, W2s = p.W2 / rho;
+  DynamicsWorkspace workspace(*p.model);
+  CostateTerms terms(n);
+  Eigen::VectorXd q(n), qd(n), qdd(n), U(n), nu2(n);
+  Eigen::MatrixXd D(n, n);
+  auto acceleration = [&](int k) {
+    const int a = std::max(0, k - 1), b = std::min(nodes - 1, k + 1);
+    return Eigen::VectorXd((y.col(b).segment(n, n) - y.col(a).segment(n, n)) / (t(b) - t(a)));
+  };
+  for (int k = 0; k < nodes; ++k) {
+    q = y.col(k).segment(0, n);
+    qd = y.col(k).segment(n, n);
+    qdd = acceleration(k);
+    inverseDynamics(*p.model, workspace, q, qd, qdd, p.mp, U);
+    massMatrix(*p.model, workspace, q, p.mp, D);
+    y.col(k).segment(3 * n, n) = -D * (Rs * U);
+  }
+  for (int k = 0; k < nodes; ++k) {
+    const int a = std::max(0, k - 1), b = std::min(nodes - 1, k + 1);
+    const Eigen::VectorXd nu2dot = (y.col(b).segment(3 * n, n) - y.col(a).segment(3 * n, n)) / (t(b) - t(a));
+    q = y.col(k).segment(0, n);
+    qd = y.col(k).segment(n, n);
+    nu2 = y.col(k).segment(3 * n, n);
+    inverseDynamics(*p.model, workspace, q, qd, acceleration(k), p.mp, U);
+    costateTerms(*p.model, workspace, q, qd, U, nu2, p.mp, terms, false);
+    y.col(k).segment(2 * n, n) = -nu2dot - W2s * qd - terms.g.tail(n);
+  }
+}
+
 // A previous solution carried to problem p: time stretched to p.tf, costates rescaled to
 // p's ρ.
 void warmGuess(const OcpResult& from, const OptimalControlProblem& p, double rho, Eigen::VectorXd& t,
@@ -57,6 +98,7 @@ class Attempts {
   OcpResult solve(const OptimalControlProblem& p, const Eigen::VectorXd& t, const Eigen::MatrixXd& y,
                   const std::string& stage, int step, double parameter) {
     HamiltonianSystem system(p);
+    if (options_.method == SolverMethod::Shooting) return shoot(system, p, t, y, stage, step, parameter);
     bvp::CollocationOptions c;
     c.relTol = options_.tol;
     c.absTol = options_.absTol;
@@ -84,11 +126,57 @@ class Attempts {
     result.costateScale = system.costateScale();
     result.start = stage;
     result.bvp = bvp::solveCollocation(system, t, y, c);
+    return counted(std::move(result));
+  }
+
+  // The same by multiple shooting, warm-started from (t, y) (its nodes from that mesh),
+  // CVODES stopping at every switch of the control (−R⁻¹Zᵀλ2 crossing U+ or U−, Eq. 23–24).
+  OcpResult shoot(HamiltonianSystem& system, const OptimalControlProblem& p, const Eigen::VectorXd& t,
+                  const Eigen::MatrixXd& y, const std::string& stage, int step, double parameter) {
+    const int n = p.dof();
+    bvp::ShootingOptions s;
+    s.relTol = options_.tol;
+    s.absTol = options_.absTol;
+    s.segments = options_.shootingSegments;
+    s.maxNewtonIterations = options_.maxNewtonIterations;
+    s.maxTime_s = std::max(1e-3, options_.timeCap - elapsed(start_));
+    s.cancel = options_.cancel;
+    s.switchingCount = 2 * n;
+    s.switching = [&system, n](double, const Eigen::VectorXd& yv, Eigen::VectorXd& g) {
+      const ControlValue c = system.control(yv);
+      g.resize(2 * n);
+      g.head(n) = c.unclipped - c.Uplus;
+      g.tail(n) = c.unclipped - c.Uminus;
+    };
+    if (options_.progress) {
+      s.progress = [&](const bvp::ShootingProgress& sp) {
+        OcpProgress progress;
+        progress.stage = stage;
+        progress.continuationStep = step;
+        progress.parameter = parameter;
+        progress.newtonIteration = sp.newtonIteration;
+        progress.correction = sp.correction;
+        progress.residual = sp.maxResidual;
+        progress.nodes = sp.segments + 1;
+        progress.t = sp.t;
+        progress.y = sp.y;
+        options_.progress(progress);
+      };
+    }
+    OcpResult result;
+    result.problem = p;
+    result.costateScale = system.costateScale();
+    result.start = stage;
+    result.bvp = bvp::solveShooting(system, t, y, s);
+    return counted(std::move(result));
+  }
+
+  OcpResult counted(OcpResult result) {
     ++solves_;
     newton_ += result.bvp.stats.newtonIterations;
     jacobians_ += result.bvp.stats.jacobianEvaluations;
     if (result.bvp.nodes() > 0)
-      result.terminalError = terminalError(p, result.bvp.y.col(result.bvp.nodes() - 1));
+      result.terminalError = terminalError(result.problem, result.bvp.y.col(result.bvp.nodes() - 1));
     return result;
   }
 
@@ -154,6 +242,8 @@ class Attempts {
 
 OcpSolveOptions solveOptionsFrom(const SolverSettings& s) {
   OcpSolveOptions o;
+  o.method = s.method;
+  o.shootingSegments = s.shootingSegments;
   o.tol = s.tol;
   o.absTol = s.absTol;
   o.nodeCap = s.nodeCap;
@@ -184,6 +274,7 @@ OptimalControlProblem blendProblems(const OptimalControlProblem& a, const Optima
   // Motor scales blend geometrically (they span orders of magnitude).
   p.torqueScale = std::pow(a.torqueScale, 1.0 - theta) * std::pow(b.torqueScale, theta);
   p.speedScale = std::pow(a.speedScale, 1.0 - theta) * std::pow(b.speedScale, theta);
+  p.gravityScale = (1.0 - theta) * a.gravityScale + theta * b.gravityScale;
   return p;
 }
 
@@ -200,14 +291,24 @@ OcpResult solveOcp(const OptimalControlProblem& problem, const OcpSolveOptions& 
   }
   coldGuess(problem, options.initialNodes, t, y);
   last = attempts.solve(problem, t, y, "cold", 0, 0.0);
+  if (last.converged() || attempts.outOfTime()) return attempts.finish(last, 0);
+  inverseDynamicsGuess(problem, options.initialNodes, t, y);
+  last = attempts.solve(problem, t, y, "cold", 0, 0.0);
   if (last.converged() || !options.continuation || attempts.outOfTime()) return attempts.finish(last, 0);
 
-  // Loosened limits, then tightened to the real motors.
+  // Loosened limits, then tightened to the real motors; when even the loosened problem
+  // does not converge from the cold guess, gravity is switched off as well and brought
+  // back in the same continuation.
   OptimalControlProblem loose = problem;
   loose.torqueScale = problem.torqueScale * kLooseTorque;
   loose.speedScale = problem.speedScale * kLooseSpeed;
   coldGuess(loose, options.initialNodes, t, y);
   OcpResult start = attempts.solve(loose, t, y, "continuation", 0, 0.0);
+  if (!start.converged() && !attempts.outOfTime()) {
+    loose.gravityScale = 0.0;
+    coldGuess(loose, options.initialNodes, t, y);
+    start = attempts.solve(loose, t, y, "continuation", 0, 0.0);
+  }
   if (!start.converged()) return attempts.finish(last, 0);
   int steps = 0;
   OcpResult end = attempts.continuation(

@@ -29,6 +29,8 @@ struct OcpProgress {
 };
 
 struct OcpSolveOptions {
+  SolverMethod method = SolverMethod::Collocation;  // the BVP solver of every attempt
+  int shootingSegments = 20;                        // M, for SolverMethod::Shooting
   double tol = 1e-3;
   double absTol = 1e-6;
   int nodeCap = 2000;

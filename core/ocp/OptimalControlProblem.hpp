@@ -31,6 +31,8 @@ struct OptimalControlProblem {
   // Continuation on the motor limits: τs·torqueScale and ωm·speedScale (1 = the real motors).
   double torqueScale = 1.0;
   double speedScale = 1.0;
+  // Continuation on gravity: the model's gravity times gravityScale (1 = as loaded).
+  double gravityScale = 1.0;
 
   int dof() const { return static_cast<int>(q0.size()); }
   // K1 = τs·torqueScale and K2 = K1/(ωm·speedScale) (Eq. 24).

@@ -1,0 +1,56 @@
+#pragma once
+
+// Multiple shooting: the interval is cut at nodes τ0 < … < τM; the unknowns are the states
+// s_k = y(τ_k); CVODES integrates each segment with forward sensitivities, giving its end
+// value φ_k(s_k) and transition matrix G_k = ∂φ_k/∂s_k exactly (see ShootingIntegrator);
+// damped Newton solves the matching and boundary conditions
+//   φ_k(s_k) − s_{k+1} = 0 (k < M),   g(s_0, s_M) = 0
+// on the block-bidiagonal system (dense LU). Mirrors solveCollocation: the same status,
+// statistics, caps, cancellation and BvpSolution (dense output on the recorded CVODES
+// points, switches included, with the problem's slopes for the Hermite interpolant).
+
+#include "core/bvp/BvpSolution.hpp"
+#include "core/bvp/ShootingIntegrator.hpp"
+
+#include <Eigen/Core>
+
+#include <atomic>
+#include <functional>
+
+namespace payload::bvp {
+
+class BvpProblem;
+
+struct ShootingProgress {
+  int newtonIteration = 0;             // Newton steps so far
+  double correction = 0.0;             // scaled size of the last Newton correction
+  double maxResidual = -1.0;           // largest scaled matching/boundary defect at the last Jacobian point
+  int segments = 0;                    // M
+  const Eigen::VectorXd* t = nullptr;  // segment nodes τ (M + 1)
+  const Eigen::MatrixXd* y = nullptr;  // node values s, d × (M + 1)
+};
+
+struct ShootingOptions {
+  double relTol = 1e-3;  // BVP tolerance: Newton stops when its scaled correction is below relTol/10
+  double absTol = 1e-6;  // floor of the componentwise scales, absolute
+  double integratorTolFactor = 1e-2;  // CVODES rtol = relTol · this
+  int segments = 20;                  // M
+  bool nodesFromMesh = true;  // take the nodes from the guess's mesh points (warm starts) when it has ≥ M + 1
+  int maxNewtonIterations = 50;
+  double maxTime_s = 60.0;  // wall-time cap, s
+  long maxStepsPerSegment = 20000;
+  int maxSwitchesPerSegment = 200;
+  int outputPointsPerSegment = 20;  // dense output: at least this many recorded points per segment
+  // Optional switching functions (kinks of f): CVODES stops and restarts at their roots.
+  SwitchingFunction switching;
+  int switchingCount = 0;
+  const std::atomic<bool>* cancel = nullptr;
+  std::function<void(const ShootingProgress&)> progress;
+};
+
+// Solves from the guess (t increasing, ≥ 2 points; y d × t.size()); values between guess
+// points are interpolated linearly.
+BvpSolution solveShooting(BvpProblem& problem, const Eigen::VectorXd& t, const Eigen::MatrixXd& y,
+                          const ShootingOptions& options = {});
+
+}  // namespace payload::bvp

@@ -1,0 +1,3 @@
+payload_add_gtest(core_ocp_tests core
+  test_hamiltonian_system.cpp
+)
