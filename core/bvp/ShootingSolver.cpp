@@ -317,15 +317,23 @@ BvpSolution Shooter::run(const Eigen::VectorXd& t, const Eigen::MatrixXd& Y) {
   constexpr double kSigma = 0.2;
   constexpr int kMaxHalvings = 6;
   const double tolerance = 0.1 * options_.relTol;
-  Eigen::VectorXd F, trialF;
+  // The defects F always come from integrations without sensitivities, the same as the
+  // line search's trials and the final pass: with them in CVODES' error test the step
+  // sequence differs, and so would F by the integration error, a noise floor the line
+  // search could not get below. The sensitivity pass gives only the Jacobian.
+  Eigen::VectorXd F, trialF, unused;
   Eigen::MatrixXd trial;
+  auto failed = [&](Outcome outcome) {
+    if (outcome == Outcome::Stop) return finish(stopReason_, statusDescription(stopReason_));
+    if (outcome == Outcome::NonFinite) return finish(BvpStatus::NonFinite, "not converged: " + failure_);
+    return finish(BvpStatus::NewtonStalled, "not converged: " + failure_);
+  };
+  if (shouldStop()) return finish(stopReason_, statusDescription(stopReason_));
+  if (const Outcome outcome = evaluate(S_, F, false); outcome != Outcome::Ok) return failed(outcome);
   for (;;) {
     if (shouldStop()) return finish(stopReason_, statusDescription(stopReason_));
     const Eigen::VectorXd scale = componentScale(S_, options_.absTol);
-    const Outcome outcome = evaluate(S_, F, true);
-    if (outcome == Outcome::Stop) return finish(stopReason_, statusDescription(stopReason_));
-    if (outcome == Outcome::NonFinite) return finish(BvpStatus::NonFinite, "not converged: " + failure_);
-    if (outcome == Outcome::Failed) return finish(BvpStatus::NewtonStalled, "not converged: " + failure_);
+    if (const Outcome outcome = evaluate(S_, unused, true); outcome != Outcome::Ok) return failed(outcome);
     ++stats_.jacobianEvaluations;
     lastResidual_ = scaledMax(F, scale);
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(jac_);
@@ -372,6 +380,7 @@ BvpSolution Shooter::run(const Eigen::VectorXd& t, const Eigen::MatrixXd& Y) {
                            correction, lastResidual_));
     }
     S_ = trial;
+    F = trialF;
     report(alpha * correction);
     if (alpha * correction < tolerance && (alpha == 1.0 || nextCorrection < tolerance))
       return finalPass(scale);

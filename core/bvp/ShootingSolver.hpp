@@ -33,8 +33,11 @@ struct ShootingProgress {
 struct ShootingOptions {
   double relTol = 1e-3;  // BVP tolerance: Newton stops when its scaled correction is below relTol/10
   double absTol = 1e-6;  // floor of the componentwise scales, absolute
-  double integratorTolFactor = 1e-2;  // CVODES rtol = relTol · this
-  int segments = 20;                  // M
+  // CVODES rtol = relTol · this (atol = rtol · each component's scale). 1e-2 is not
+  // enough on the paper's case: the state–costate system amplifies the local errors
+  // (docs/solvers.md has the figures).
+  double integratorTolFactor = 1e-4;
+  int segments = 20;          // M
   bool nodesFromMesh = true;  // take the nodes from the guess's mesh points (warm starts) when it has ≥ M + 1
   int maxNewtonIterations = 50;
   double maxTime_s = 60.0;  // wall-time cap, s

@@ -142,7 +142,8 @@ TEST(ShootingIntegrator, StopsAtTheKinkAndGetsTheExactIntegral) {
   Eigen::VectorXd y0 = Eigen::VectorXd::Zero(2), y1;
   Eigen::MatrixXd Phi;
   SegmentRecord record;
-  ASSERT_EQ(integrator.integrate(0.0, 1.0, y0, y1, &Phi, &record), SegmentOutcome::Ok) << integrator.message();
+  ASSERT_EQ(integrator.integrate(0.0, 1.0, y0, y1, &Phi, &record), SegmentOutcome::Ok)
+      << integrator.message();
   EXPECT_EQ(integrator.totalSwitches(), 1);
   EXPECT_NEAR(y1(0), 1.0, 1e-12);
   EXPECT_NEAR(y1(1), 0.25, 1e-9);
@@ -303,13 +304,15 @@ TEST(Shooting, NonFiniteValuesEndTheSolve) {
 
 TEST(Shooting, BadInputIsRefused) {
   Harmonic problem;
-  EXPECT_EQ(solveShooting(problem, Eigen::VectorXd::LinSpaced(1, 0.0, 0.0), Eigen::MatrixXd::Zero(2, 1)).status,
-            BvpStatus::BadInput);
+  EXPECT_EQ(
+      solveShooting(problem, Eigen::VectorXd::LinSpaced(1, 0.0, 0.0), Eigen::MatrixXd::Zero(2, 1)).status,
+      BvpStatus::BadInput);
   Eigen::VectorXd t(3);
   t << 0.0, 1.0, 0.5;
   EXPECT_EQ(solveShooting(problem, t, Eigen::MatrixXd::Zero(2, 3)).status, BvpStatus::BadInput);
-  EXPECT_EQ(solveShooting(problem, Eigen::VectorXd::LinSpaced(3, 0.0, 1.0), Eigen::MatrixXd::Zero(3, 3)).status,
-            BvpStatus::BadInput);
+  EXPECT_EQ(
+      solveShooting(problem, Eigen::VectorXd::LinSpaced(3, 0.0, 1.0), Eigen::MatrixXd::Zero(3, 3)).status,
+      BvpStatus::BadInput);
 }
 
 }  // namespace
