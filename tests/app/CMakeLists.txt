@@ -19,3 +19,13 @@ set_tests_properties(cli.model.bad_urdf_message PROPERTIES LABELS app
   PASS_REGULAR_EXPRESSION "mimic\\.urdf: joint 'joint2': mimic")
 add_test(NAME cli.model.missing_file COMMAND payload-cli model ${PROJECT_SOURCE_DIR}/no/such/arm.urdf)
 set_tests_properties(cli.model.missing_file PROPERTIES LABELS app WILL_FAIL TRUE)
+
+# The paper's case end to end (label paper): `payload-cli maxpayload models/twolink/twolink.json --json`.
+add_test(NAME cli.maxpayload.paper COMMAND payload-cli maxpayload ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --json)
+set_tests_properties(cli.maxpayload.paper PROPERTIES LABELS "app;paper" PASS_REGULAR_EXPRESSION "\"mp_max\":5\\.5[0-6]")
+add_test(NAME cli.solve.bad_key COMMAND payload-cli solve ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --set weights.W3=1)
+set_tests_properties(cli.solve.bad_key PROPERTIES LABELS app WILL_FAIL TRUE)
+add_test(NAME cli.solve.bad_key_message COMMAND payload-cli solve ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --set weights.W3=1)
+set_tests_properties(cli.solve.bad_key_message PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "weights\\.W3: unknown key")
+add_test(NAME cli.solve.csv COMMAND payload-cli solve ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --csv ${CMAKE_CURRENT_BINARY_DIR}/paper_mp4.csv --samples 11)
+set_tests_properties(cli.solve.csv PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "wrote .*paper_mp4.csv \\(11 samples\\)")

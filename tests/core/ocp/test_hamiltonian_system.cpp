@@ -2,7 +2,7 @@
 // differences of its own right-hand side, its control law against Eq. 23/24, and the
 // constancy of the Hamiltonian along a converged extremal (a property of exact PMP
 // extremals of an autonomous problem, which the exact formulation must have).
-#include "OcpFixtures.hpp"
+#include "tests/support/LoadProblem.hpp"
 
 #include "core/ocp/HamiltonianSystem.hpp"
 #include "core/ocp/OcpSolver.hpp"

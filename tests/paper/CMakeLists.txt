@@ -1,0 +1,3 @@
+payload_add_gtest(paper_tests paper
+  test_reproduction.cpp
+)
