@@ -1,0 +1,3 @@
+target_sources(payload_core PRIVATE
+  OpenLoopReplay.cpp
+)
