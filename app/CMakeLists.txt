@@ -4,10 +4,24 @@ target_link_libraries(payload-cli PRIVATE payload_core payload_warnings)
 
 if(PAYLOAD_BUILD_GUI)
   # The window as a library so the QtTests drive the same code the executable runs.
-  add_library(payload_studio_app STATIC MainWindow.cpp)
-  set_target_properties(payload_studio_app PROPERTIES AUTOMOC ON)
+  add_library(payload_studio_app STATIC
+    MainWindow.cpp MainWindowFiles.cpp MainWindowRuns.cpp ProjectSession.cpp
+    ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
+  set_target_properties(payload_studio_app PROPERTIES AUTOMOC ON AUTORCC ON)
   target_link_libraries(payload_studio_app PUBLIC payload_widgets PRIVATE payload_warnings)
 
   add_executable(payload-studio studio_main.cpp)
   target_link_libraries(payload-studio PRIVATE payload_studio_app payload_warnings)
+
+  include(GNUInstallDirs)
+  install(TARGETS payload-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/payload-studio.desktop
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+  install(FILES ${PROJECT_SOURCE_DIR}/resources/payload-studio.svg
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 endif()
+
+# Binaries and the arm models (both executables).
+include(GNUInstallDirs)
+install(TARGETS payload-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/payload-studio/models)

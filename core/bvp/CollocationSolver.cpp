@@ -164,10 +164,10 @@ Solver::NewtonOutcome Solver::newton(CollocationSystem& system, Eigen::MatrixXd&
     }
     Y = trial;
     report(meshIteration, alpha * correction, system.mesh(), Y);
-    // Converged when the full step was small, or the step taken left a small correction.
-    if (alpha * correction < tolerance && (alpha == 1.0 || nextCorrection < tolerance)) {
-      return NewtonOutcome::Converged;
-    }
+    // Converged when the correction that remains after the step (the simplified-Newton
+    // correction the line search computed with this Jacobian) is below the tolerance;
+    // a weak step's trial is not trusted for that.
+    if (accepted && nextCorrection < tolerance) return NewtonOutcome::Converged;
   }
   return NewtonOutcome::Failed;
 }

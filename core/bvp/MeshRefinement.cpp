@@ -54,11 +54,12 @@ void refineMesh(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Eigen:
       i += 3;
       continue;
     }
-    if (residuals(i) > 100.0 * relTol) {
-      times.push_back(t(i) + h / 3.0);
-      times.push_back(t(i) + 2.0 * h / 3.0);
-    } else if (residuals(i) > relTol) {
-      times.push_back(t(i) + 0.5 * h);
+    if (residuals(i) > relTol) {
+      // Split into 1 + ⌈√(res/relTol) − 1⌉ pieces, at most 5: one new point just above the
+      // tolerance, more where the residual is far above it (a saturation switch, where
+      // the residual falls only about linearly with h).
+      const int pieces = std::min(5, 1 + static_cast<int>(std::ceil(std::sqrt(residuals(i) / relTol) - 1.0)));
+      for (int k = 1; k < pieces; ++k) times.push_back(t(i) + h * k / pieces);
     }
     times.push_back(t(i + 1));
     ++i;

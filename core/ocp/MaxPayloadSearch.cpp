@@ -11,6 +11,24 @@ double elapsed(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The warm start for payload mpNext: the last accepted solution, moved along the secant
+// through the last two (interpolated onto the last one's mesh), y(mpNext) ≈ y_k +
+// (y_k − y_{k−1})·(mpNext − mp_k)/(mp_k − mp_{k−1}). The costates are compared in the
+// same scale (both runs share R, hence ρ).
+OcpResult predict(const std::vector<std::shared_ptr<const OcpResult>>& runs, double mpNext) {
+  const OcpResult& last = *runs.back();
+  OcpResult guess = last;
+  if (runs.size() < 2) return guess;
+  const OcpResult& before = *runs[runs.size() - 2];
+  const double span = last.problem.mp - before.problem.mp;
+  if (!(span > 0.0) || before.costateScale != last.costateScale) return guess;
+  const double ratio = (mpNext - last.problem.mp) / span;
+  for (int k = 0; k < last.bvp.nodes(); ++k) {
+    guess.bvp.y.col(k) += ratio * (last.bvp.y.col(k) - before.bvp.sample(last.bvp.t(k)));
+  }
+  return guess;
+}
+
 }  // namespace
 
 PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
@@ -72,7 +90,8 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
       out.status = "iteration_cap";
       break;
     }
-    OcpResult r = attempt(mp + step, out.runs.back().get());
+    const OcpResult predicted = predict(out.runs, mp + step);
+    OcpResult r = attempt(mp + step, &predicted);
     if (acceptable(r)) {
       mp += step;
       keep(std::move(r));

@@ -5,3 +5,9 @@ find_package(benchmark REQUIRED)
 add_executable(bench_dynamics bench_dynamics.cpp)
 target_link_libraries(bench_dynamics PRIVATE payload_core benchmark::benchmark payload_warnings)
 target_compile_definitions(bench_dynamics PRIVATE PAYLOAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Solver: cold solve, warm re-solve, maximum-payload search on the paper's case.
+add_executable(bench_solver bench_solver.cpp)
+target_link_libraries(bench_solver PRIVATE payload_core benchmark::benchmark payload_warnings)
+target_compile_definitions(bench_solver PRIVATE PAYLOAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_solver PRIVATE ${PROJECT_SOURCE_DIR})

@@ -144,19 +144,21 @@ TEST(Collocation, BoundaryLayerRefinesWhereTheLayerIs) {
   BoundaryLayer problem(1e-3);
   const BvpSolution solution = solveCollocation(problem, uniformMesh(0, 1, 6), Eigen::MatrixXd::Zero(2, 6));
   ASSERT_TRUE(solution.converged()) << solution.message;
-  // The mesh is graded: its finest interval sits in the layer and is much finer than the coarsest.
-  Eigen::Index finest = 0, coarsest = 0;
-  const Eigen::VectorXd h = solution.t.tail(solution.nodes() - 1) - solution.t.head(solution.nodes() - 1);
-  h.minCoeff(&finest);
-  h.maxCoeff(&coarsest);
-  EXPECT_LT(solution.t(finest), 0.1);
-  EXPECT_GT(h(coarsest) / h(finest), 4.0);
+  // The mesh is graded: where |f| is above the threshold absTol/relTol (the layer, x < 0.3)
+  // the intervals are much finer than where the solution has decayed (x > 0.6).
+  auto meanInterval = [&](double from, double to) {
+    int count = 0;
+    for (int i = 0; i < solution.nodes(); ++i) count += solution.t(i) >= from && solution.t(i) <= to;
+    return (to - from) / std::max(1, count - 1);
+  };
+  EXPECT_LT(meanInterval(0.0, 0.3), 0.5 * meanInterval(0.6, 1.0));
   for (double x = 0; x <= 1.0; x += 0.01) EXPECT_NEAR(solution.sample(x)(0), problem.exact(x), 2e-3);
 }
 
 TEST(Collocation, RefinementAddsAndRemovesNodes) {
-  // Interval residuals: loud (one point), very loud (two points), and a quiet run of three
-  // intervals (merged into two); the new values lie on the cubic interpolant (here exact: y = t³).
+  // Interval residuals: loud (one point), very loud (split in five), and a quiet run of
+  // three intervals (merged into two); the new values lie on the cubic interpolant (here
+  // exact: y = t³).
   const Eigen::VectorXd t = uniformMesh(0, 1, 7);
   Eigen::MatrixXd y(1, 7), f(1, 7);
   for (int i = 0; i < 7; ++i) {
@@ -168,10 +170,11 @@ TEST(Collocation, RefinementAddsAndRemovesNodes) {
   Eigen::VectorXd newT;
   Eigen::MatrixXd newY;
   refineMesh(t, y, f, residuals, 1e-3, newT, newY);
-  ASSERT_EQ(newT.size(), 7 + 1 + 2 - 1);
+  ASSERT_EQ(newT.size(), 7 + 1 + 4 - 1);
   EXPECT_NEAR(newT(1), t(0) + 0.5 * (t(1) - t(0)), 1e-15);
-  EXPECT_NEAR(newT(3), t(1) + (t(2) - t(1)) / 3, 1e-15);
-  EXPECT_NEAR(newT(7), 0.5 * (t(3) + t(6)), 1e-15);
+  EXPECT_NEAR(newT(3), t(1) + (t(2) - t(1)) / 5, 1e-15);
+  EXPECT_NEAR(newT(6), t(1) + 4 * (t(2) - t(1)) / 5, 1e-15);
+  EXPECT_NEAR(newT(9), 0.5 * (t(3) + t(6)), 1e-15);
   for (int k = 0; k < newT.size(); ++k) EXPECT_NEAR(newY(0, k), std::pow(newT(k), 3), 1e-14);
 }
 
