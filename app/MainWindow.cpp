@@ -1,29 +1,396 @@
 #include "app/MainWindow.hpp"
 
 #include "core/Version.hpp"
-#include "core/model/PlanarTwoLink.hpp"
-#include "widgets/GravityTorquePlot.hpp"
+#include "core/bvp/BvpSolution.hpp"
+#include "core/ocp/OptimalControlProblem.hpp"
+#include "widgets/ArmGeometry.hpp"
+#include "widgets/ArmView.hpp"
+#include "widgets/CostatePlot.hpp"
+#include "widgets/ParameterPanel.hpp"
+#include "widgets/PathPlot.hpp"
+#include "widgets/SolverController.hpp"
+#include "widgets/SwitchingPlot.hpp"
+#include "widgets/TorquePlot.hpp"
+#include "widgets/VelocityPlot.hpp"
 
-#include <QApplication>
-#include <QKeySequence>
-#include <QMenuBar>
+#include <QComboBox>
+#include <QDateTime>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSlider>
+#include <QSplitter>
 #include <QStatusBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <cmath>
 
 namespace payload::app {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-  setWindowTitle(tr("Payload Studio %1").arg(QString::fromLatin1(versionString())));
-  gravityPlot_ = new widgets::GravityTorquePlot(this);
-  setCentralWidget(gravityPlot_);
+using namespace payload::widgets;
 
-  auto* fileMenu = menuBar()->addMenu(tr("&File"));
-  fileMenu->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::quit);
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), controller_(new SolverController(this)) {
+  setWindowIcon(QIcon(QStringLiteral(":/icons/payload-studio.svg")));
+  buildUi();
+  buildMenus();
+  connect(controller_, &SolverController::solved, this, &MainWindow::onSolved);
+  connect(controller_, &SolverController::progress, this, &MainWindow::onProgress);
+  connect(controller_, &SolverController::searchAccepted, this, &MainWindow::onSearchAccepted);
+  connect(controller_, &SolverController::searchTried, this, &MainWindow::onSearchTried);
+  connect(controller_, &SolverController::searchFinished, this, &MainWindow::onSearchFinished);
+  liveTimer_.setSingleShot(true);
+  liveTimer_.setInterval(300);  // ms of rest after the last change
+  connect(&liveTimer_, &QTimer::timeout, this, &MainWindow::startLiveSearch);
+  playTimer_.setInterval(30);  // ms
+  connect(&playTimer_, &QTimer::timeout, this, [this] {
+    if (!shownTrajectory_) return;
+    const qint64 now = QDateTime::currentMSecsSinceEpoch();
+    playTime_ += (now - lastPlayTick_) / 1000.0 * speed_->currentData().toDouble();
+    lastPlayTick_ = now;
+    const double tf = shownTrajectory_->t(shownTrajectory_->t.size() - 1);
+    if (playTime_ > tf) playTime_ = 0.0;  // loop
+    scrubber_->setValue(static_cast<int>(std::lround(playTime_ / tf * scrubber_->maximum())));
+  });
 
-  // The paper's Table 1 arm with the elbow at −60°, no payload.
-  const PlanarTwoLinkParameters arm;
-  gravityPlot_->setSweep(planarTwoLinkGravitySweep(arm, -60.0, 0.0, -180.0, 180.0, 361));
-  statusBar()->showMessage(tr("Two-link arm of Korayem & Nikoobin (2009), Table 1: q2 = −60°, mp = 0 kg"));
-  resize(900, 600);
+  QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  mainSplitter_->restoreState(settings.value(QStringLiteral("window/mainSplitter")).toByteArray());
+  plotSplitter_->restoreState(settings.value(QStringLiteral("window/plotSplitter")).toByteArray());
+
+  try {
+    setSession(loadEmbeddedDefault());
+  } catch (const std::exception& e) {
+    showError(tr("The embedded default project did not load: %1").arg(QString::fromUtf8(e.what())));
+  }
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildUi() {
+  auto* central = new QWidget;
+  auto* outer = new QVBoxLayout(central);
+  outer->setContentsMargins(4, 4, 4, 4);
+
+  errorFrame_ = new QWidget;
+  errorFrame_->setStyleSheet(QStringLiteral("background: #fde2e2; border: 1px solid #d88;"));
+  auto* errorLayout = new QHBoxLayout(errorFrame_);
+  errorLayout->setContentsMargins(6, 3, 6, 3);
+  errorBar_ = new QLabel;
+  errorBar_->setObjectName(QStringLiteral("errorBar"));
+  errorBar_->setWordWrap(true);
+  errorBar_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  auto* dismiss = new QToolButton;
+  dismiss->setText(QStringLiteral("✕"));
+  dismiss->setToolTip(tr("Dismiss"));
+  connect(dismiss, &QToolButton::clicked, this, &MainWindow::clearError);
+  errorLayout->addWidget(errorBar_, 1);
+  errorLayout->addWidget(dismiss);
+  errorFrame_->hide();
+  outer->addWidget(errorFrame_);
+
+  mainSplitter_ = new QSplitter(Qt::Horizontal);
+  mainSplitter_->setObjectName(QStringLiteral("mainSplitter"));
+
+  // Left: parameters and the run list.
+  auto* left = new QWidget;
+  auto* leftLayout = new QVBoxLayout(left);
+  leftLayout->setContentsMargins(0, 0, 0, 0);
+  panel_ = new ParameterPanel;
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(panel_);
+  scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(360);
+  leftLayout->addWidget(scroll, 1);
+  auto* runsBox = new QWidget;
+  auto* runsLayout = new QVBoxLayout(runsBox);
+  runsLayout->setContentsMargins(0, 0, 0, 0);
+  auto* runsHeader = new QHBoxLayout;
+  runsHeader->addWidget(new QLabel(tr("<b>Runs</b> (overlays)")), 1);
+  auto* pin = new QPushButton(tr("Pin current"));
+  pin->setToolTip(tr("Keep the current run on the plots to compare with later ones (Ctrl+P)"));
+  auto* clear = new QPushButton(tr("Clear"));
+  clear->setToolTip(tr("Remove all overlays"));
+  connect(pin, &QPushButton::clicked, this, &MainWindow::pinCurrentRun);
+  connect(clear, &QPushButton::clicked, this, &MainWindow::clearOverlays);
+  runsHeader->addWidget(pin);
+  runsHeader->addWidget(clear);
+  runsLayout->addLayout(runsHeader);
+  runList_ = new QListWidget;
+  runList_->setMaximumHeight(130);
+  runsLayout->addWidget(runList_);
+  leftLayout->addWidget(runsBox);
+  mainSplitter_->addWidget(left);
+
+  // Right: plots (with the arm view) above the time scrubber.
+  auto* right = new QWidget;
+  auto* rightLayout = new QVBoxLayout(right);
+  rightLayout->setContentsMargins(0, 0, 0, 0);
+  path_ = new PathPlot;
+  torque_ = new TorquePlot;
+  velocity_ = new VelocityPlot;
+  costate_ = new CostatePlot;
+  switching_ = new SwitchingPlot;
+  armView_ = new ArmView;
+  plotSplitter_ = new QSplitter(Qt::Vertical);
+  plotSplitter_->setObjectName(QStringLiteral("plotSplitter"));
+  auto* topRow = new QSplitter(Qt::Horizontal);
+  topRow->addWidget(armView_);
+  topRow->addWidget(path_);
+  topRow->addWidget(torque_);
+  auto* bottomRow = new QSplitter(Qt::Horizontal);
+  bottomRow->addWidget(velocity_);
+  bottomRow->addWidget(costate_);
+  bottomRow->addWidget(switching_);
+  plotSplitter_->addWidget(topRow);
+  plotSplitter_->addWidget(bottomRow);
+  rightLayout->addWidget(plotSplitter_, 1);
+
+  auto* scrub = new QHBoxLayout;
+  playButton_ = new QToolButton;
+  playButton_->setText(tr("▶ Play"));
+  playButton_->setCheckable(true);
+  playButton_->setToolTip(tr("Play / pause the motion (Space)"));
+  playButton_->setShortcut(Qt::Key_Space);
+  connect(playButton_, &QToolButton::toggled, this, [this](bool on) {
+    playButton_->setText(on ? tr("⏸ Pause") : tr("▶ Play"));
+    lastPlayTick_ = QDateTime::currentMSecsSinceEpoch();
+    on ? playTimer_.start() : playTimer_.stop();
+  });
+  speed_ = new QComboBox;
+  for (double s : {1.0, 0.5, 0.25, 0.1}) speed_->addItem(QStringLiteral("%1×").arg(s), s);
+  speed_->setToolTip(tr("Playback speed (1× = real time)"));
+  scrubber_ = new QSlider(Qt::Horizontal);
+  scrubber_->setRange(0, 1000);
+  scrubber_->setToolTip(tr("Time: moves the marker on every time plot and the arm"));
+  timeLabel_ = new QLabel(QStringLiteral("t = 0.000 s"));
+  timeLabel_->setMinimumWidth(90);
+  connect(scrubber_, &QSlider::valueChanged, this, [this](int v) {
+    const double tf =
+        shownTrajectory_ ? shownTrajectory_->t(shownTrajectory_->t.size() - 1) : project_.task.tf;
+    const double t = tf * v / scrubber_->maximum();
+    if (!playTimer_.isActive()) playTime_ = t;
+    setTime(t);
+  });
+  scrub->addWidget(playButton_);
+  scrub->addWidget(speed_);
+  scrub->addWidget(scrubber_, 1);
+  scrub->addWidget(timeLabel_);
+  rightLayout->addLayout(scrub);
+  mainSplitter_->addWidget(right);
+  mainSplitter_->setStretchFactor(1, 1);
+  outer->addWidget(mainSplitter_, 1);
+  setCentralWidget(central);
+
+  // Synchronised time axes.
+  for (TimePlot* a : plots())
+    for (TimePlot* b : plots())
+      if (a != b && a->isTimePlot() && b->isTimePlot())
+        connect(a, &TimePlot::timeRangeChanged, b, &TimePlot::setTimeRange);
+
+  solveStatus_ = new QLabel;
+  solveStatus_->setObjectName(QStringLiteral("solveStatus"));
+  progressLabel_ = new QLabel;
+  searchProgress_ = new QProgressBar;
+  searchProgress_->setRange(0, 1000);
+  searchProgress_->setMaximumWidth(220);
+  searchProgress_->setFormat(tr("search %p%"));
+  searchProgress_->hide();
+  cancelButton_ = new QPushButton(tr("Cancel"));
+  cancelButton_->setToolTip(tr("Stop the maximum-payload search (Esc)"));
+  cancelButton_->hide();
+  connect(cancelButton_, &QPushButton::clicked, this, &MainWindow::cancelSearch);
+  statusBar()->addWidget(solveStatus_, 1);
+  statusBar()->addPermanentWidget(progressLabel_);
+  statusBar()->addPermanentWidget(searchProgress_);
+  statusBar()->addPermanentWidget(cancelButton_);
+
+  connect(panel_, &ParameterPanel::changed, this, &MainWindow::onParametersChanged);
+  connect(panel_, &ParameterPanel::findMaxPayloadClicked, this, &MainWindow::findMaxPayload);
+  resize(1500, 940);
+}
+
+std::vector<TimePlot*> MainWindow::plots() const { return {path_, torque_, velocity_, costate_, switching_}; }
+
+void MainWindow::setSession(ProjectSession session) {
+  controller_->cancelSolve();
+  controller_->cancelSearch();
+  session_ = std::move(session);
+  project_ = session_.project;
+  arm_ = std::make_shared<const ArmGeometry>(session_.model);
+  panel_->setProject(project_, *session_.model);
+  armView_->setArm(arm_, session_.visuals);
+  shown_.reset();
+  shownTrajectory_.reset();
+  stale_ = false;
+  pinned_.clear();
+  searchRuns_.clear();
+  runList_->clear();
+  overlayCount_ = 0;
+  refreshPlots();
+  updateTitle();
+  if (!session_.warnings.empty()) {
+    QStringList lines;
+    for (const auto& w : session_.warnings) lines << QString::fromStdString(w);
+    statusBar()->showMessage(lines.join(QStringLiteral("; ")), 8000);
+  }
+  requestSolve(false, true);
+}
+
+std::optional<OptimalControlProblem> MainWindow::currentProblem(QString* why) {
+  try {
+    Project p = panel_->apply(session_.project);
+    validateForJoints(p, session_.model->dof());
+    OptimalControlProblem problem = problemFromProject(p, session_.model);
+    project_ = p;
+    return problem;
+  } catch (const std::exception& e) {
+    *why = QString::fromUtf8(e.what());
+    return std::nullopt;
+  }
+}
+
+void MainWindow::onParametersChanged(bool dragging) {
+  requestSolve(true, false);
+  (void)dragging;
+}
+
+void MainWindow::requestSolve(bool debounce, bool cold) {
+  QString why;
+  const auto problem = currentProblem(&why);
+  if (!problem) {
+    showError(tr("Settings refused: %1").arg(why));
+    return;
+  }
+  if (project_.solver.method == SolverMethod::Shooting) {
+    showError(tr("The shooting method is not available in this build; solving by collocation."));
+  }
+  ResultPtr warm = cold ? nullptr : shown_;
+  controller_->requestSolve(*problem, warm, solveOptionsFrom(project_.solver), debounce);
+  if (shown_)
+    solveStatus_->setText(solveStatus_->text().section(QStringLiteral(" — "), 0, 0) + tr(" — solving…"));
+  if (liveMaxPayload_ &&
+      !(controller_->searchRunning() && controller_->runningSearchKind() == SearchKind::Explicit)) {
+    controller_->cancelSearch();
+    panel_->setMaxPayloadBusy(panel_->maxPayloadLabel()->text().section(QStringLiteral("  ("), 0, 0) +
+                              tr("  (stale, recomputing…)"));
+    liveTimer_.start();
+  }
+}
+
+void MainWindow::solveNow() { requestSolve(false, false); }
+
+void MainWindow::onSolved(quint64, ResultPtr result, TrajectoryPtr trajectory) {
+  progressLabel_->clear();
+  path_->setIterate({});
+  const OcpResult& r = *result;
+  const QString stats = tr("%1 Newton iterations, %2 solves, %3 nodes, terminal error %4, %5 ms (%6 start)")
+                            .arg(r.newtonIterations)
+                            .arg(r.solves)
+                            .arg(r.bvp.stats.nodes)
+                            .arg(r.terminalError, 0, 'g', 3)
+                            .arg(r.time_s * 1e3, 0, 'f', 1)
+                            .arg(QString::fromStdString(r.start));
+  if (r.converged() && trajectory) {
+    shown_ = result;
+    shownTrajectory_ = trajectory;
+    stale_ = false;
+    ++solutionsShown_;
+    const bool accurate = r.terminalError <= project_.solver.epsilon;
+    solveStatus_->setText(
+        tr("Converged (mp = %1 kg): %2%3")
+            .arg(r.problem.mp, 0, 'f', 3)
+            .arg(stats)
+            .arg(accurate ? QString() : tr(" — terminal error above ε = %1").arg(project_.solver.epsilon)));
+    solveStatus_->setStyleSheet(accurate ? QString() : QStringLiteral("color: #a06000;"));
+    refreshPlots();
+    emit solutionShown(result);
+  } else {
+    stale_ = shown_ != nullptr;
+    solveStatus_->setText(
+        tr("Not converged: %1 %2 (%3)%4")
+            .arg(QString::fromLatin1(bvp::statusDescription(r.bvp.status)))
+            .arg(QString::fromStdString(r.bvp.message))
+            .arg(stats)
+            .arg(stale_ ? tr(" — the plots show the last good solution, stale") : QString()));
+    solveStatus_->setStyleSheet(QStringLiteral("color: #b00000;"));
+    refreshPlots();
+    emit solveFailed(result);
+  }
+}
+
+void MainWindow::onProgress(const SolveProgress& p) {
+  QString text = p.stage;
+  if (p.stage == QLatin1String("continuation"))
+    text += tr(" step %1 (θ = %2)").arg(p.continuationStep).arg(p.parameter, 0, 'f', 3);
+  text += tr(" · Newton %1 · residual %2 · %3 nodes")
+              .arg(p.newtonIteration)
+              .arg(p.residual < 0 ? QStringLiteral("–") : QString::number(p.residual, 'g', 2))
+              .arg(p.nodes);
+  progressLabel_->setText(text);
+  path_->setIterate(p.payload);
+}
+
+void MainWindow::refreshPlots() {
+  PlotRuns runs;
+  runs.current = shownTrajectory_;
+  runs.stale = stale_;
+  for (const Pinned& p : pinned_) runs.overlays.push_back({p.trajectory, p.colour, p.label});
+  for (const Pinned& p : searchRuns_) runs.overlays.push_back({p.trajectory, p.colour, p.label});
+  for (TimePlot* plot : plots()) plot->setRuns(runs);
+  const OptimalControlProblem* problem = shown_ ? &shown_->problem : nullptr;
+  if (problem)
+    path_->setArm(arm_, problem->q0, problem->qf);
+  else
+    path_->setArm(arm_, {}, {});
+  armView_->setStale(stale_);
+  setTime(shownTrajectory_ ? shownTrajectory_->t(shownTrajectory_->t.size() - 1) * scrubber_->value() /
+                                 scrubber_->maximum()
+                           : 0.0);
+}
+
+void MainWindow::setTime(double t) {
+  timeLabel_->setText(QStringLiteral("t = %1 s").arg(t, 0, 'f', 3));
+  for (TimePlot* plot : plots()) plot->setTime(t);
+  path_->setArmTime(t);
+  if (shownTrajectory_) {
+    armView_->setConfiguration(configurationAt(*shownTrajectory_, t));
+    armView_->setCaption(tr("t = %1 s, mp = %2 kg").arg(t, 0, 'f', 3).arg(shown_->problem.mp, 0, 'f', 2));
+  } else if (session_.model) {
+    Eigen::VectorXd q(session_.model->dof());
+    for (int i = 0; i < q.size(); ++i) q(i) = project_.task.q0Degrees[static_cast<size_t>(i)] * M_PI / 180.0;
+    armView_->setConfiguration(q);
+  }
+}
+
+void MainWindow::showError(const QString& text) {
+  errorBar_->setText(text);
+  errorFrame_->show();
+}
+
+void MainWindow::clearError() {
+  errorBar_->clear();
+  errorFrame_->hide();
+}
+
+QString MainWindow::statusText() const { return solveStatus_->text(); }
+QString MainWindow::errorText() const {
+  return errorFrame_->isVisible() || !errorBar_->text().isEmpty() ? errorBar_->text() : QString();
+}
+
+void MainWindow::updateTitle() {
+  const QString name = session_.embedded ? tr("default (paper's two-link arm)")
+                                         : QString::fromStdString(session_.project.sourceFile.empty()
+                                                                      ? session_.project.urdfPath
+                                                                      : session_.project.sourceFile);
+  setWindowTitle(tr("Payload Studio %1 — %2").arg(QString::fromLatin1(versionString()), name));
 }
 
 }  // namespace payload::app

@@ -1,23 +1,166 @@
 #pragma once
 
+// The main window of payload-studio: the parameter panel, the plots, the arm view with its
+// time scrubber, the run list; solving happens in SolverController's threads, never here.
+// Public methods are what the menus call, so tests drive the same code paths.
+
+#include "app/ProjectSession.hpp"
+#include "widgets/PlotRun.hpp"
+#include "widgets/SolverTypes.hpp"
+
 #include <QMainWindow>
+#include <QTimer>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+class QLabel;
+class QListWidget;
+class QMenu;
+class QProgressBar;
+class QPushButton;
+class QComboBox;
+class QSlider;
+class QSplitter;
+class QToolButton;
 
 namespace payload::widgets {
-class GravityTorquePlot;
-}
+class ArmGeometry;
+class ArmView;
+class CostatePlot;
+class ParameterPanel;
+class PathPlot;
+class SolverController;
+class SwitchingPlot;
+class TimePlot;
+class TorquePlot;
+class VelocityPlot;
+}  // namespace payload::widgets
 
 namespace payload::app {
 
-// The main window of payload-studio. For now: the gravity-torque plot of the paper's arm.
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
+  // Opens on the embedded default and solves it at once.
   explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
 
-  widgets::GravityTorquePlot* gravityPlot() const { return gravityPlot_; }
+  // File operations (the menu actions call these after asking for a path). On failure the
+  // error is shown in the window's error bar and the current session is kept.
+  bool openProject(const QString& path);
+  bool openUrdf(const QString& path, bool askForMotors = true);
+  bool saveProjectTo(const QString& path);
+  bool exportCsv(const QString& path);
+  // plot: -1 = the whole window; else the index into plots(). Format from the suffix.
+  bool exportPlots(const QString& path, int plot = -1);
+
+  void solveNow();  // re-solve the panel's settings at once
+  void findMaxPayload();
+  void cancelSearch();
+  void pinCurrentRun();
+  void clearOverlays();
+  void setLiveMaxPayload(bool on);
+
+  // For tests and the benchmark.
+  widgets::ParameterPanel* panel() const { return panel_; }
+  widgets::SolverController* controller() const { return controller_; }
+  widgets::TorquePlot* torquePlot() const { return torque_; }
+  widgets::VelocityPlot* velocityPlot() const { return velocity_; }
+  widgets::PathPlot* pathPlot() const { return path_; }
+  widgets::SwitchingPlot* switchingPlot() const { return switching_; }
+  widgets::ArmView* armView() const { return armView_; }
+  QSlider* timeScrubber() const { return scrubber_; }
+  std::vector<widgets::TimePlot*> plots() const;
+  widgets::ResultPtr currentResult() const { return shown_; }
+  widgets::TrajectoryPtr currentTrajectory() const { return shownTrajectory_; }
+  const Project& currentProject() const { return project_; }
+  const ProjectSession& session() const { return session_; }
+  QString statusText() const;
+  QString errorText() const;
+  bool isStale() const { return stale_; }
+  QListWidget* runList() const { return runList_; }
+  int solutionsShown() const { return solutionsShown_; }
+
+ signals:
+  void solutionShown(payload::widgets::ResultPtr result);  // a converged solution is on screen
+  void solveFailed(payload::widgets::ResultPtr result);
+  void searchFinished(payload::widgets::SearchKind kind, payload::widgets::SearchResultPtr result);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
 
  private:
-  widgets::GravityTorquePlot* gravityPlot_;
+  void buildUi();
+  void buildMenus();
+  void setSession(ProjectSession session);
+  void onParametersChanged(bool dragging);
+  void requestSolve(bool debounce, bool cold);
+  void onSolved(quint64 id, widgets::ResultPtr result, widgets::TrajectoryPtr trajectory);
+  void onProgress(const widgets::SolveProgress& progress);
+  void onSearchAccepted(quint64 id, widgets::SearchKind kind, widgets::ResultPtr result,
+                        widgets::TrajectoryPtr trajectory);
+  void onSearchTried(quint64 id, widgets::SearchKind kind, double mp, bool accepted);
+  void onSearchFinished(quint64 id, widgets::SearchKind kind, widgets::SearchResultPtr result);
+  void startLiveSearch();
+  void refreshPlots();
+  void setTime(double t);
+  void showError(const QString& text);
+  void clearError();
+  void addRecent(const QString& path);
+  void updateRecentMenu();
+  void updateTitle();
+  std::optional<OptimalControlProblem> currentProblem(QString* why);
+
+  ProjectSession session_;
+  Project project_;  // session_.project with the panel's edits
+  std::shared_ptr<const widgets::ArmGeometry> arm_;
+  widgets::SolverController* controller_;
+
+  widgets::ParameterPanel* panel_ = nullptr;
+  widgets::PathPlot* path_ = nullptr;
+  widgets::TorquePlot* torque_ = nullptr;
+  widgets::VelocityPlot* velocity_ = nullptr;
+  widgets::CostatePlot* costate_ = nullptr;
+  widgets::SwitchingPlot* switching_ = nullptr;
+  widgets::ArmView* armView_ = nullptr;
+  QSplitter* mainSplitter_ = nullptr;
+  QSplitter* plotSplitter_ = nullptr;
+  QLabel* solveStatus_ = nullptr;
+  QLabel* progressLabel_ = nullptr;
+  QLabel* errorBar_ = nullptr;
+  QWidget* errorFrame_ = nullptr;
+  QProgressBar* searchProgress_ = nullptr;
+  QPushButton* cancelButton_ = nullptr;
+  QListWidget* runList_ = nullptr;
+  QSlider* scrubber_ = nullptr;
+  QToolButton* playButton_ = nullptr;
+  QComboBox* speed_ = nullptr;
+  QLabel* timeLabel_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+
+  widgets::ResultPtr shown_;  // last good solution on screen
+  widgets::TrajectoryPtr shownTrajectory_;
+  bool stale_ = false;
+  int solutionsShown_ = 0;
+
+  struct Pinned {
+    widgets::ResultPtr result;
+    widgets::TrajectoryPtr trajectory;
+    QString label;
+    QColor colour;
+  };
+  std::vector<Pinned> pinned_;
+  std::vector<Pinned> searchRuns_;  // accepted payloads of the explicit search
+  int overlayCount_ = 0;
+
+  QTimer liveTimer_;  // waits for the sliders to rest before the live maximum payload
+  bool liveMaxPayload_ = true;
+  double searchStep_ = 0.5, searchAccuracy_ = 0.01;  // kg, for the progress bar
+  QTimer playTimer_;
+  double playTime_ = 0.0;  // s
+  qint64 lastPlayTick_ = 0;
 };
 
 }  // namespace payload::app

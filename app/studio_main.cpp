@@ -1,13 +1,81 @@
 // payload-studio: the desktop application.
+//   payload-studio [PROJECT.json] [--find-max-payload] [--pin-w2 A,B,...] [--time T] [--fail-mp MP]
+// The options open the window in a given state (used for the screenshots in docs/).
 #include "app/MainWindow.hpp"
+#include "widgets/ParameterPanel.hpp"
+#include "widgets/ValueControls.hpp"
 
 #include <QApplication>
+#include <QCommandLineParser>
+#include <QSlider>
+#include <QTimer>
+
+#include <memory>
 
 int main(int argc, char** argv) {
   QApplication application(argc, argv);
   QApplication::setApplicationName(QStringLiteral("Payload Studio"));
   QApplication::setOrganizationName(QStringLiteral("Payload Studio"));
+  QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/payload-studio.svg")));
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral("Maximum payload of robot arms by optimal control"));
+  parser.addHelpOption();
+  parser.addPositionalArgument(QStringLiteral("project"), QStringLiteral("Project file (JSON) to open"));
+  QCommandLineOption findMax(QStringLiteral("find-max-payload"),
+                             QStringLiteral("Run the maximum-payload search at start"));
+  QCommandLineOption pinW2(QStringLiteral("pin-w2"),
+                           QStringLiteral("Solve with each W2 (both diagonals) and pin it"),
+                           QStringLiteral("list"));
+  QCommandLineOption time(QStringLiteral("time"), QStringLiteral("Scrubber at this fraction of tf (0–1)"),
+                          QStringLiteral("s"));
+  QCommandLineOption failMp(QStringLiteral("fail-mp"),
+                            QStringLiteral("After the first solve, ask for this payload (kg)"),
+                            QStringLiteral("kg"));
+  parser.addOptions({findMax, pinW2, time, failMp});
+  parser.process(application);
+
   payload::app::MainWindow window;
+  if (!parser.positionalArguments().isEmpty()) window.openProject(parser.positionalArguments().first());
+  if (parser.isSet(time))
+    window.timeScrubber()->setValue(
+        static_cast<int>(parser.value(time).toDouble() * window.timeScrubber()->maximum()));
+
+  auto* panel = window.panel();
+  if (parser.isSet(pinW2)) {
+    // Solve each W2 in turn, pinning the previous solution when the next one is asked for.
+    auto values = std::make_shared<QStringList>(parser.value(pinW2).split(QLatin1Char(',')));
+    auto step = std::make_shared<std::function<void()>>();
+    *step = [&window, panel, values, step] {
+      if (values->isEmpty()) return;
+      const double w2 = values->takeFirst().toDouble();
+      for (int i = 0; i < 2; ++i)
+        if (auto* s = panel->weight(QStringLiteral("W2"), i)) s->setValue(w2);
+      window.solveNow();
+    };
+    QObject::connect(&window, &payload::app::MainWindow::solutionShown, &window, [&window, values, step] {
+      if (values->isEmpty() && !window.property("pinnedLast").toBool()) {
+        window.setProperty("pinnedLast", true);
+        window.pinCurrentRun();
+        return;
+      }
+      if (values->isEmpty()) return;
+      window.pinCurrentRun();
+      (*step)();
+    });
+    QTimer::singleShot(0, &window, [step] { (*step)(); });
+  }
+  if (parser.isSet(failMp)) {
+    const double mp = parser.value(failMp).toDouble();
+    QObject::connect(&window, &payload::app::MainWindow::solutionShown, &window, [&window, panel, mp] {
+      if (window.property("failAsked").toBool()) return;
+      window.setProperty("failAsked", true);
+      panel->mp()->setValue(mp);
+      window.solveNow();
+    });
+  }
+  if (parser.isSet(findMax)) QTimer::singleShot(0, &window, [&window] { window.findMaxPayload(); });
+
   window.show();
   return QApplication::exec();
 }

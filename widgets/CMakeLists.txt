@@ -1,9 +1,22 @@
-# payload_widgets: Qt 6 Widgets + Qwt views of core's value types.
+# payload_widgets: Qt 6 Widgets + Qwt views of core's value types, and the solver worker.
 find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Svg)
 find_package(Qwt 6.2 REQUIRED)
 
 add_library(payload_widgets STATIC
-  GravityTorquePlot.cpp
+  ArmGeometry.cpp
+  ArmView.cpp
+  CostatePlot.cpp
+  MotorDialog.cpp
+  ParameterPanel.cpp
+  PathPlot.cpp
+  SolverController.cpp
+  SolverWorker.cpp
+  SwitchingPlot.cpp
+  TimePlot.cpp
+  TorquePlot.cpp
+  TrajectorySeries.cpp
+  ValueControls.cpp
+  VelocityPlot.cpp
 )
 set_target_properties(payload_widgets PROPERTIES AUTOMOC ON)
 target_link_libraries(payload_widgets

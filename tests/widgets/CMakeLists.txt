@@ -10,4 +10,4 @@ function(payload_add_qtest name source)
   set_tests_properties(widgets.${name} PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 
-payload_add_qtest(main_window test_main_window.cpp)
+

@@ -1,0 +1,217 @@
+#include "widgets/ParameterPanel.hpp"
+
+#include "widgets/ValueControls.hpp"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QStandardItemModel>
+#include <QVBoxLayout>
+
+#include <cmath>
+#include <numbers>
+
+namespace payload::widgets {
+
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+// Slider span (decades) of each weight; the entry takes values beyond it.
+struct WeightRange {
+  const char* key;
+  double minExp, maxExp;
+  bool allowZero;
+  const char* help;
+};
+constexpr WeightRange kWeights[] = {
+    {"W1", -4, 2, true, "W1: penalty on the joint angles X1 in the running cost (Eq. 9)"},
+    {"W2", -4, 2, true, "W2: penalty on the joint velocities X2 in the running cost (Eq. 9)"},
+    {"R", -7, 0, false, "R: penalty on the torques U (Eq. 9); must be > 0"},
+    {"Wp", -3, 3, true, "Wp: terminal position error weight (Eq. 8)"},
+    {"Wv", -3, 3, true, "Wv: terminal velocity error weight (Eq. 8)"},
+};
+
+WeightSpec& specOf(WeightSettings& w, const QString& key) {
+  if (key == "W1") return w.W1;
+  if (key == "W2") return w.W2;
+  if (key == "R") return w.R;
+  if (key == "Wp") return w.Wp;
+  return w.Wv;
+}
+
+}  // namespace
+
+ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent), layout_(new QVBoxLayout(this)) {
+  layout_->setContentsMargins(4, 4, 4, 4);
+
+  auto* box = new QGroupBox(tr("Maximum payload"));
+  auto* v = new QVBoxLayout(box);
+  maxPayload_ = new QLabel(tr("mp_max: –"));
+  maxPayload_->setObjectName(QStringLiteral("maxPayloadLabel"));
+  QFont f = maxPayload_->font();
+  f.setPointSizeF(f.pointSizeF() * 1.25);
+  f.setBold(true);
+  maxPayload_->setFont(f);
+  maxPayload_->setToolTip(
+      tr("Largest payload whose TPBVP converges with terminal error ≤ ε (the paper's Fig. 1), "
+         "recomputed in the background after every change"));
+  v->addWidget(maxPayload_);
+  auto* buttons = new QHBoxLayout;
+  findMax_ = new QPushButton(tr("Find maximum payload"));
+  findMax_->setToolTip(tr("Run the search and overlay each accepted payload's trajectory (Ctrl+M)"));
+  useMax_ = new QPushButton(tr("Use mp_max"));
+  useMax_->setToolTip(tr("Set the payload to the live maximum"));
+  useMax_->setEnabled(false);
+  buttons->addWidget(findMax_);
+  buttons->addWidget(useMax_);
+  v->addLayout(buttons);
+  layout_->addWidget(box);
+  connect(findMax_, &QPushButton::clicked, this, &ParameterPanel::findMaxPayloadClicked);
+  connect(useMax_, &QPushButton::clicked, this, [this] {
+    if (!mp_) return;
+    mp_->setValue(useMax_->property("mpMax").toDouble());
+    emit changed(false);
+  });
+}
+
+void ParameterPanel::setProject(const Project& project, const RobotModel& model) {
+  if (body_) {
+    layout_->removeWidget(body_);
+    delete body_;
+  }
+  q0_.clear();
+  qf_.clear();
+  weights_.clear();
+  body_ = new QWidget;
+  auto* v = new QVBoxLayout(body_);
+  v->setContentsMargins(0, 0, 0, 0);
+  const int n = model.dof();
+  auto emitChanged = [this](double, bool dragging) { emit changed(dragging); };
+
+  auto* task = new QGroupBox(tr("Task"));
+  auto* tf = new QFormLayout(task);
+  for (int i = 0; i < n; ++i) {
+    const Joint& j = model.joints[static_cast<size_t>(i)];
+    const bool prismatic = j.type == JointType::Prismatic;
+    const double scale = prismatic ? 1.0 : kDeg;
+    double lo = j.hasPositionLimits && j.type != JointType::Continuous ? j.lower * scale : -360.0;
+    double hi = j.hasPositionLimits && j.type != JointType::Continuous ? j.upper * scale : 360.0;
+    const QString unit = prismatic ? tr(" m") : tr("°");
+    for (int end = 0; end < 2; ++end) {
+      auto* c = new LinearControl(lo, hi, prismatic ? 3 : 1, unit);
+      const auto& values = end == 0 ? project.task.q0Degrees : project.task.qfDegrees;
+      c->setValue(static_cast<size_t>(i) < values.size() ? values[static_cast<size_t>(i)] : 0.0);
+      connect(c, &LinearControl::valueChanged, this, emitChanged);
+      tf->addRow(QStringLiteral("%1 %2").arg(end == 0 ? "q0" : "qf").arg(QString::fromStdString(j.name)), c);
+      (end == 0 ? q0_ : qf_).push_back(c);
+    }
+  }
+  tf_ = new LinearControl(0.05, 20.0, 2, tr(" s"));
+  tf_->setValue(project.task.tf);
+  connect(tf_, &LinearControl::valueChanged, this, emitChanged);
+  tf->addRow(tr("tf (travel time)"), tf_);
+  mp_ = new LinearControl(0.0, 50.0, 2, tr(" kg"));
+  mp_->setValue(project.mp);
+  connect(mp_, &LinearControl::valueChanged, this, emitChanged);
+  tf->addRow(tr("mp (payload)"), mp_);
+  v->addWidget(task);
+
+  auto* weights = new QGroupBox(tr("Penalty weights (diagonals)"));
+  auto* wf = new QFormLayout(weights);
+  for (const WeightRange& w : kWeights) {
+    const QString key = QString::fromLatin1(w.key);
+    Eigen::VectorXd diagonal;
+    try {
+      diagonal = specOf(const_cast<WeightSettings&>(project.weights), key).matrix(n, w.key).diagonal();
+    } catch (const std::exception&) {
+      diagonal = Eigen::VectorXd::Zero(n);
+    }
+    for (int i = 0; i < n; ++i) {
+      auto* s = new LogSlider(w.minExp, w.maxExp, w.allowZero);
+      s->setValue(diagonal(i));
+      s->setToolTip(tr(w.help));
+      s->setObjectName(QStringLiteral("%1_%2").arg(key).arg(i + 1));
+      connect(s, &LogSlider::valueChanged, this, emitChanged);
+      auto* label = new QLabel(QStringLiteral("%1 [%2,%2]").arg(key).arg(i + 1));
+      label->setToolTip(tr(w.help));
+      wf->addRow(label, s);
+      weights_[key].push_back(s);
+    }
+  }
+  v->addWidget(weights);
+
+  auto* solver = new QGroupBox(tr("Solver"));
+  auto* sf = new QFormLayout(solver);
+  formulation_ = new QComboBox;
+  formulation_->addItem(tr("paper (Eq. 13–14 as printed)"), QStringLiteral("paper"));
+  formulation_->addItem(tr("exact (full ∂H/∂X)"), QStringLiteral("exact"));
+  formulation_->setCurrentIndex(project.solver.costates == CostateFormulation::Exact ? 1 : 0);
+  connect(formulation_, &QComboBox::currentIndexChanged, this, [this] { emit changed(false); });
+  sf->addRow(tr("Costates"), formulation_);
+  method_ = new QComboBox;
+  method_->addItem(tr("collocation"), QStringLiteral("collocation"));
+  method_->addItem(tr("shooting (not in core yet)"), QStringLiteral("shooting"));
+  // Core's solveOcp has no method switch yet: offer shooting only once it has.
+  if (auto* m = qobject_cast<QStandardItemModel*>(method_->model())) m->item(1)->setEnabled(false);
+  method_->setToolTip(tr("The BVP method; multiple shooting is offered once core implements it"));
+  connect(method_, &QComboBox::currentIndexChanged, this, [this] { emit changed(false); });
+  sf->addRow(tr("Method"), method_);
+  v->addWidget(solver);
+  v->addStretch(1);
+  layout_->addWidget(body_, 1);
+}
+
+Project ParameterPanel::apply(Project p) const {
+  const int n = static_cast<int>(q0_.size());
+  p.task.q0Degrees.assign(static_cast<size_t>(n), 0.0);
+  p.task.qfDegrees.assign(static_cast<size_t>(n), 0.0);
+  for (int i = 0; i < n; ++i) {
+    p.task.q0Degrees[static_cast<size_t>(i)] = q0_[static_cast<size_t>(i)]->value();
+    p.task.qfDegrees[static_cast<size_t>(i)] = qf_[static_cast<size_t>(i)]->value();
+  }
+  if (tf_) p.task.tf = tf_->value();
+  if (mp_) p.mp = mp_->value();
+  for (const auto& [key, sliders] : weights_) {
+    WeightSpec& spec = specOf(p.weights, key);
+    if (spec.form == WeightSpec::Form::Full && spec.full.rows() == n) {
+      for (int i = 0; i < n; ++i) spec.full(i, i) = sliders[static_cast<size_t>(i)]->value();
+    } else {
+      spec.form = WeightSpec::Form::Diagonal;
+      spec.diagonal.clear();
+      for (LogSlider* s : sliders) spec.diagonal.push_back(s->value());
+    }
+  }
+  if (formulation_)
+    p.solver.costates = formulation_->currentData().toString() == "exact" ? CostateFormulation::Exact
+                                                                          : CostateFormulation::Paper;
+  if (method_)
+    p.solver.method =
+        method_->currentData().toString() == "shooting" ? SolverMethod::Shooting : SolverMethod::Collocation;
+  return p;
+}
+
+void ParameterPanel::setMaxPayload(double mpMax, bool found, bool stale, const QString& note) {
+  QString text = found ? tr("mp_max = %1 kg").arg(mpMax, 0, 'f', 2) : tr("mp_max: none feasible");
+  if (stale) text += tr("  (stale, recomputing…)");
+  if (!note.isEmpty()) text += QStringLiteral("  ") + note;
+  maxPayload_->setText(text);
+  maxPayload_->setStyleSheet(stale ? QStringLiteral("color: #888;") : QString());
+  useMax_->setEnabled(found && !stale);
+  useMax_->setProperty("mpMax", mpMax);
+}
+
+void ParameterPanel::setMaxPayloadBusy(const QString& text) {
+  maxPayload_->setText(text);
+  maxPayload_->setStyleSheet(QStringLiteral("color: #888;"));
+}
+
+LogSlider* ParameterPanel::weight(const QString& key, int joint) const {
+  const auto it = weights_.find(key);
+  if (it == weights_.end() || joint < 0 || static_cast<size_t>(joint) >= it->second.size()) return nullptr;
+  return it->second[static_cast<size_t>(joint)];
+}
+
+}  // namespace payload::widgets

@@ -1,0 +1,70 @@
+#pragma once
+
+// The parameter panel: the task (q0, qf per joint in degrees within the joint limits; tf),
+// the payload mp, the diagonals of W1, W2, R, Wp, Wv (logarithmic sliders with an exact 0),
+// the costate formulation and the method, the live maximum payload next to the sliders and
+// the "Find maximum payload" button. It edits a Project; it never solves.
+
+#include "core/io/Project.hpp"
+#include "core/model/RobotModel.hpp"
+
+#include <QWidget>
+
+#include <map>
+#include <vector>
+
+class QComboBox;
+class QFormLayout;
+class QLabel;
+class QPushButton;
+class QVBoxLayout;
+
+namespace payload::widgets {
+
+class LinearControl;
+class LogSlider;
+
+class ParameterPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ParameterPanel(QWidget* parent = nullptr);
+
+  // Rebuilds the controls for this project and arm (no signal).
+  void setProject(const Project& project, const RobotModel& model);
+  // `base` with the panel's values written in.
+  Project apply(Project base) const;
+
+  // Live maximum payload: the value (kg) and whether it is being recomputed.
+  void setMaxPayload(double mpMax, bool found, bool stale, const QString& note = {});
+  void setMaxPayloadBusy(const QString& text);
+
+  LogSlider* weight(const QString& key, int joint) const;  // key: "W1", "W2", "R", "Wp", "Wv"
+  LinearControl* q0(int joint) const { return q0_.at(static_cast<size_t>(joint)); }
+  LinearControl* qf(int joint) const { return qf_.at(static_cast<size_t>(joint)); }
+  LinearControl* tf() const { return tf_; }
+  LinearControl* mp() const { return mp_; }
+  QComboBox* formulation() const { return formulation_; }
+  QComboBox* method() const { return method_; }
+  QLabel* maxPayloadLabel() const { return maxPayload_; }
+  QPushButton* findMaxButton() const { return findMax_; }
+
+ signals:
+  // A value changed; `dragging` while a slider is held (the solve is debounced then).
+  void changed(bool dragging);
+  void findMaxPayloadClicked();
+
+ private:
+  QVBoxLayout* layout_;
+  QWidget* body_ = nullptr;
+  std::vector<LinearControl*> q0_, qf_;
+  LinearControl* tf_ = nullptr;
+  LinearControl* mp_ = nullptr;
+  std::map<QString, std::vector<LogSlider*>> weights_;
+  QComboBox* formulation_ = nullptr;
+  QComboBox* method_ = nullptr;
+  QLabel* maxPayload_ = nullptr;
+  QPushButton* findMax_ = nullptr;
+  QPushButton* useMax_ = nullptr;
+};
+
+}  // namespace payload::widgets

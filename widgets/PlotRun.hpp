@@ -1,0 +1,36 @@
+#pragma once
+
+// What a plot shows of one run: the sampled trajectory (shared, immutable), its colour and
+// label. The current run is drawn in per-joint colours; overlays (pinned runs, the accepted
+// payloads of a search) each in one colour of their own.
+
+#include "widgets/SolverTypes.hpp"
+
+#include <QColor>
+#include <QString>
+
+#include <memory>
+#include <vector>
+
+namespace payload::widgets {
+
+struct PlotRun {
+  TrajectoryPtr trajectory;
+  QColor colour;  // overlays only
+  QString label;  // legend text of an overlay
+};
+
+struct PlotRuns {
+  TrajectoryPtr current;  // may be null
+  bool stale = false;     // the current run is an older solution (the newest solve failed)
+  std::vector<PlotRun> overlays;
+};
+
+// Colour of joint i in the current run (Figs. 4–8 draw joint 1 and 2 in two colours).
+QColor jointColour(int joint);
+// Distinct colours for overlays, cycling.
+QColor overlayColour(int index);
+// Greyed version of a colour, for a stale run.
+QColor staleColour(const QColor& colour);
+
+}  // namespace payload::widgets

@@ -1,0 +1,70 @@
+#pragma once
+
+// The UI-side face of the solver thread(s). Owns two QThreads (one for single solves, one
+// for payload searches) with a SolverWorker each. Every request gets an id; a newer request
+// cancels (atomic flag) and supersedes the running one. Solve requests are coalesced by a
+// short timer while a slider is dragged, so at most one is queued behind the running one.
+
+#include "widgets/SolverTypes.hpp"
+#include "widgets/SolverWorker.hpp"
+
+#include <QObject>
+#include <QThread>
+#include <QTimer>
+
+namespace payload::widgets {
+
+class SolverController : public QObject {
+  Q_OBJECT
+ public:
+  explicit SolverController(QObject* parent = nullptr);
+  ~SolverController() override;
+
+  // Queues a solve of `problem` warm-started from `warm` (null: cold). With `debounce`, the
+  // request waits up to debounceMs for a newer one (slider drags); without, it goes now.
+  quint64 requestSolve(const OptimalControlProblem& problem, ResultPtr warm, const OcpSolveOptions& options,
+                       bool debounce);
+  // Starts a payload search, cancelling a running one.
+  quint64 requestSearch(SearchKind kind, const OptimalControlProblem& problem,
+                        const PayloadSearchOptions& options);
+  void cancelSearch();
+  void cancelSolve();
+
+  quint64 latestSolveId() const { return solveId_; }
+  quint64 latestSearchId() const { return searchId_; }
+  bool searchRunning() const { return searchRunning_; }
+  SearchKind runningSearchKind() const { return searchKind_; }
+  void setDebounceMs(int ms) { debounce_.setInterval(ms); }
+
+ signals:
+  // A result is forwarded when it is newer than the last one forwarded.
+  void solved(quint64 id, payload::widgets::ResultPtr result, payload::widgets::TrajectoryPtr trajectory);
+  void progress(payload::widgets::SolveProgress progress);
+  void searchAccepted(quint64 id, payload::widgets::SearchKind kind, payload::widgets::ResultPtr result,
+                      payload::widgets::TrajectoryPtr trajectory);
+  void searchTried(quint64 id, payload::widgets::SearchKind kind, double mp, bool accepted);
+  void searchFinished(quint64 id, payload::widgets::SearchKind kind,
+                      payload::widgets::SearchResultPtr result);
+
+  // Internal: queued into the worker threads.
+  void startSolve(payload::widgets::SolveRequestPtr request);
+  void startSearch(payload::widgets::SearchRequestPtr request);
+
+ private:
+  void dispatchPending();
+
+  QThread solveThread_, searchThread_;
+  SolverWorker* solveWorker_;
+  SolverWorker* searchWorker_;
+  QTimer debounce_;
+  std::shared_ptr<SolveRequest> pending_;
+  std::shared_ptr<std::atomic<bool>> runningSolveCancel_;
+  std::shared_ptr<std::atomic<bool>> runningSearchCancel_;
+  quint64 solveId_ = 0;
+  quint64 shownSolveId_ = 0;  // newest result forwarded; older ones are dropped
+  quint64 searchId_ = 0;
+  bool searchRunning_ = false;
+  SearchKind searchKind_ = SearchKind::Live;
+};
+
+}  // namespace payload::widgets

@@ -1,0 +1,102 @@
+#include "widgets/SolverWorker.hpp"
+
+#include "core/dynamics/DynamicsData.hpp"
+#include "core/dynamics/Kinematics.hpp"
+
+#include <chrono>
+
+namespace payload::widgets {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kProgressInterval = std::chrono::milliseconds(40);  // throttle of progress signals
+
+// A progress callback that copies the iterate at most every kProgressInterval.
+std::function<void(const OcpProgress&)> progressEmitter(SolverWorker* worker, quint64 id,
+                                                        std::shared_ptr<const RobotModel> model) {
+  auto last = std::make_shared<Clock::time_point>(Clock::now() - kProgressInterval);
+  auto data = std::make_shared<DynamicsData<double>>(*model);
+  return [worker, id, model, last, data](const OcpProgress& p) {
+    const auto now = Clock::now();
+    if (now - *last < kProgressInterval) return;
+    *last = now;
+    SolveProgress s;
+    s.id = id;
+    s.stage = QString::fromStdString(p.stage);
+    s.continuationStep = p.continuationStep;
+    s.parameter = p.parameter;
+    s.newtonIteration = p.newtonIteration;
+    s.residual = p.residual;
+    s.nodes = p.nodes;
+    if (p.t && p.y) {
+      const int n = model->dof();
+      s.t = *p.t;
+      s.q = p.y->topRows(n);
+      s.payload.resize(3, s.q.cols());
+      for (Eigen::Index k = 0; k < s.q.cols(); ++k) {
+        forwardKinematics<double>(*model, *data, s.q.col(k));
+        s.payload.col(k) = data->payloadPosition;
+      }
+    }
+    emit worker->progress(s);
+  };
+}
+
+}  // namespace
+
+SolverWorker::SolverWorker(QObject* parent) : QObject(parent) {}
+
+void SolverWorker::solve(SolveRequestPtr request) {
+  if (!request || request->cancel->load()) return;  // superseded before it started
+  OcpSolveOptions options = request->options;
+  options.cancel = request->cancel.get();
+  options.progress = progressEmitter(this, request->id, request->problem.model);
+  OcpResult result;
+  const bool sameArm = request->warm && request->warm->problem.model == request->problem.model;
+  if (sameArm) {
+    result = solveFrom(*request->warm, request->problem, options);
+    if (!result.converged() && !request->cancel->load()) {
+      const double spent = result.time_s;
+      result = solveOcp(request->problem, options);  // cold start and continuation
+      result.time_s += spent;
+    }
+  } else {
+    result = solveOcp(request->problem, options);
+  }
+  if (request->cancel->load()) return;  // a newer request supersedes this one
+  auto shared = std::make_shared<const OcpResult>(std::move(result));
+  TrajectoryPtr trajectory;
+  if (shared->converged())
+    trajectory = std::make_shared<const Trajectory>(sampleTrajectory(*shared, kPlotSamples));
+  emit solved(request->id, shared, trajectory);
+}
+
+void SolverWorker::search(SearchRequestPtr request) {
+  if (!request) return;
+  const quint64 id = request->id;
+  const SearchKind kind = request->kind;
+  if (request->cancel->load()) {
+    auto cancelled = std::make_shared<PayloadSearchResult>();
+    cancelled->status = "cancelled";
+    emit searchFinished(id, kind, cancelled);
+    return;
+  }
+  PayloadSearchOptions options = request->options;
+  options.solve.cancel = request->cancel.get();
+  if (kind == SearchKind::Explicit)
+    options.solve.progress = progressEmitter(this, id, request->problem.model);
+  options.onAccepted = [this, id, kind](const std::shared_ptr<const OcpResult>& r) {
+    TrajectoryPtr trajectory;
+    if (kind == SearchKind::Explicit)
+      trajectory = std::make_shared<const Trajectory>(sampleTrajectory(*r, kPlotSamples));
+    emit searchAccepted(id, kind, r, trajectory);
+  };
+  options.onTried = [this, id, kind](const OcpResult& r, bool accepted) {
+    emit searchTried(id, kind, r.problem.mp, accepted);
+  };
+  auto result = std::make_shared<const PayloadSearchResult>(findMaxPayload(request->problem, options));
+  emit searchFinished(id, kind, result);
+}
+
+}  // namespace payload::widgets

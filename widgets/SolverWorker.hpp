@@ -1,0 +1,60 @@
+#pragma once
+
+// The worker object of the solver thread (Qt's worker-object pattern): it lives in a QThread,
+// is driven by queued calls, runs core (solveOcp / solveFrom / findMaxPayload) and hands
+// results back as immutable values. It never touches a widget.
+
+#include "widgets/SolverTypes.hpp"
+
+#include "core/ocp/OcpSolver.hpp"
+
+#include <QObject>
+
+#include <atomic>
+#include <memory>
+
+namespace payload::widgets {
+
+struct SolveRequest {
+  quint64 id = 0;
+  OptimalControlProblem problem;
+  ResultPtr warm;           // last good solution (same arm) or null: cold start
+  OcpSolveOptions options;  // without cancel/progress (the worker sets them)
+  std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
+};
+
+struct SearchRequest {
+  quint64 id = 0;
+  SearchKind kind = SearchKind::Live;
+  OptimalControlProblem problem;
+  PayloadSearchOptions options;  // without callbacks and cancel (the worker sets them)
+  std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
+};
+
+using SolveRequestPtr = std::shared_ptr<const SolveRequest>;
+using SearchRequestPtr = std::shared_ptr<const SearchRequest>;
+
+class SolverWorker : public QObject {
+  Q_OBJECT
+ public:
+  explicit SolverWorker(QObject* parent = nullptr);
+
+ public slots:
+  // Solves one request; skipped when already cancelled (superseded before it started).
+  void solve(payload::widgets::SolveRequestPtr request);
+  void search(payload::widgets::SearchRequestPtr request);
+
+ signals:
+  void solved(quint64 id, payload::widgets::ResultPtr result, payload::widgets::TrajectoryPtr trajectory);
+  void progress(payload::widgets::SolveProgress progress);
+  void searchAccepted(quint64 id, payload::widgets::SearchKind kind, payload::widgets::ResultPtr result,
+                      payload::widgets::TrajectoryPtr trajectory);
+  void searchTried(quint64 id, payload::widgets::SearchKind kind, double mp, bool accepted);
+  void searchFinished(quint64 id, payload::widgets::SearchKind kind,
+                      payload::widgets::SearchResultPtr result);
+};
+
+}  // namespace payload::widgets
+
+Q_DECLARE_METATYPE(payload::widgets::SolveRequestPtr)
+Q_DECLARE_METATYPE(payload::widgets::SearchRequestPtr)

@@ -1,0 +1,40 @@
+#include "widgets/SwitchingPlot.hpp"
+
+#include "widgets/TrajectorySeries.hpp"
+
+#include <qwt_text.h>
+
+namespace payload::widgets {
+
+SwitchingPlot::SwitchingPlot(QWidget* parent)
+    : TimePlot(tr("Switching functions −R⁻¹Zᵀλ2 and Hamiltonian H"), tr("t (s)"), tr("N·m"), true, parent) {
+  setAxisVisible(QwtAxis::YRight, true);
+  setAxisTitle(QwtAxis::YRight, tr("H"));
+}
+
+void SwitchingPlot::rebuild(const PlotRuns& runs) {
+  spread_ = 0.0;
+  if (!runs.current) return;
+  const TrajectoryPtr& tr = runs.current;
+  const int n = static_cast<int>(tr->q.rows());
+  for (int i = 0; i < n; ++i) {
+    const QColor c = jointColour(i);
+    addCurve(new TrajectorySeries(tr, rowOf(&Trajectory::switching, i)), currentPen(c),
+             QStringLiteral("−R⁻¹Zᵀλ2,%1").arg(i + 1), true);
+    addCurve(new TrajectorySeries(tr, rowOf(&Trajectory::Uplus, i)), currentPen(c, Qt::DashLine, 1.0),
+             QStringLiteral("U%1+ band").arg(i + 1), false);
+    addCurve(new TrajectorySeries(tr, rowOf(&Trajectory::Uminus, i)), currentPen(c, Qt::DashLine, 1.0),
+             QStringLiteral("U%1− band").arg(i + 1), false);
+  }
+  addCurve(new TrajectorySeries(tr, [](const Trajectory& t, Eigen::Index i) { return t.H(i); }),
+           currentPen(Qt::black, Qt::SolidLine, 1.4), QStringLiteral("H"), true, QwtAxis::YRight);
+  if (tr->H.size() > 0) {
+    spread_ = tr->H.maxCoeff() - tr->H.minCoeff();
+    const double scale = std::max(tr->H.cwiseAbs().maxCoeff(), 1e-12);
+    setFooter(QwtText(QStringLiteral("H spread (max − min) = %1 (%2 % of max |H|)")
+                          .arg(spread_, 0, 'g', 3)
+                          .arg(100.0 * spread_ / scale, 0, 'g', 3)));
+  }
+}
+
+}  // namespace payload::widgets
