@@ -7,6 +7,7 @@
 #include "core/model/UrdfLoader.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "core/ocp/OcpSolver.hpp"
+#include "core/sim/OpenLoopReplay.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -112,6 +113,38 @@ json statsJson(const OcpResult& r) {
           {"continuation_steps", r.continuationSteps}};
 }
 
+const char* methodName(SolverMethod method) {
+  return method == SolverMethod::Shooting ? "shooting" : "collocation";
+}
+
+// The open-loop replay of a solution's torque profile (core/sim): Eq. 26 at the replayed
+// X(tf) and the largest deviation from the BVP trajectory (rad or rad/s), null when the
+// replay failed.
+json replayJson(const sim::ReplayResult& r) {
+  auto number = [&](double v) { return r.ok ? json(v) : json(nullptr); };
+  return {{"replay_terminal_error", number(r.terminalError)},
+          {"replay_max_deviation", number(r.maxDeviation())},
+          {"replay",
+           {{"ok", r.ok},
+            {"message", r.message},
+            {"terminal_error", number(r.terminalError)},
+            {"terminal_max_abs", number(r.terminalMaxAbs)},
+            {"max_deviation_q_rad", number(r.maxDeviationQ)},
+            {"max_deviation_qd_rad_s", number(r.maxDeviationQd)},
+            {"switches", r.switches}}}};
+}
+
+void printReplay(const sim::ReplayResult& r) {
+  if (!r.ok) {
+    std::printf("replay: %s\n", r.message.c_str());
+    return;
+  }
+  std::printf(
+      "replay terminal error (Eq. 26): %.3g (largest |X(tf) - Xf| %.3g)\n"
+      "replay max deviation: %.3g rad, %.3g rad/s\n",
+      r.terminalError, r.terminalMaxAbs, r.maxDeviationQ, r.maxDeviationQd);
+}
+
 void writeCsv(const SolveArguments& a, const OcpResult& r) {
   if (a.csv.empty()) return;
   writeFileAtomically(a.csv, trajectoryCsv(r, a.samples));
@@ -158,6 +191,7 @@ int solveBody(const SolveArguments& a) {
                r.bvp.message.c_str());
   const bool ok = r.converged() && r.terminalError <= l.project.solver.epsilon;
   if (r.converged()) writeCsv(a, r);
+  const sim::ReplayResult replay = r.converged() ? sim::replayOpenLoop(r) : sim::ReplayResult{};
   if (a.json) {
     json j = {{"status", ok ? "converged" : bvp::statusName(r.bvp.status)},
               {"message", r.bvp.message},
@@ -165,9 +199,11 @@ int solveBody(const SolveArguments& a) {
               {"costates", l.project.solver.costates == CostateFormulation::Exact ? "exact" : "paper"},
               {"time_s", r.time_s}};
     j.update(statsJson(r));
+    j["method"] = methodName(l.project.solver.method);
     if (r.converged()) {
       const Eigen::VectorXd fraction = saturationFractions(r);
       j["saturation_fraction"] = std::vector<double>(fraction.data(), fraction.data() + fraction.size());
+      j.update(replayJson(replay));
     }
     printJson(j);
   } else {
@@ -176,6 +212,7 @@ int solveBody(const SolveArguments& a) {
         "%.4f s\n",
         ok ? "converged" : bvp::statusName(r.bvp.status), l.problem.mp, r.newtonIterations, r.bvp.nodes(),
         r.terminalError, r.time_s);
+    if (r.converged()) printReplay(replay);
   }
   return ok ? 0 : 1;
 }
@@ -199,6 +236,7 @@ int maxPayloadBody(const SolveArguments& a) {
   std::fprintf(stderr, "%s\n", result.message.c_str());
   const auto final = result.final();
   if (final) writeCsv(a, *final);
+  const sim::ReplayResult replay = final ? sim::replayOpenLoop(*final) : sim::ReplayResult{};
   if (a.json) {
     json j = {{"status", result.status},
               {"message", result.message},
@@ -209,7 +247,9 @@ int maxPayloadBody(const SolveArguments& a) {
               {"failed_solves", result.failedSolves},
               {"newton_iterations", result.newtonIterations},
               {"time_s", result.time_s}};
+    j["method"] = methodName(s.method);
     if (final) {
+      j.update(replayJson(replay));
       j["mesh_points"] = final->bvp.nodes();
       j["terminal_error"] = final->terminalError;
       j["saturation_fraction"] =
@@ -225,6 +265,7 @@ int maxPayloadBody(const SolveArguments& a) {
       std::printf("motor %d on a limit: %.1f %% of the motion\n", i + 1,
                   100.0 * result.saturationFraction(i));
     }
+    if (final) printReplay(replay);
   }
   return result.found && result.status == "found" ? 0 : 1;
 }
