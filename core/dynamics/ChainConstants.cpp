@@ -1,5 +1,6 @@
 #include "core/dynamics/ChainConstants.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace payload {
@@ -36,6 +37,10 @@ ChainConstants ChainConstants::fromModel(const RobotModel& model) {
     if (!(norm > 1e-12)) throw ModelError(where + ": joint '" + joint.name + "' has a zero axis");
     JointConstants& jc = c.joints[i];
     jc.prismatic = joint.type == JointType::Prismatic;
+    if (!(joint.armature >= 0.0) || !std::isfinite(joint.armature)) {
+      throw ModelError(where + ": joint '" + joint.name + "' has a negative or non-finite armature");
+    }
+    jc.armature = joint.armature;
     jc.axis = joint.axis / norm;
     const Eigen::Matrix3d Rp = joint.placement.linear();
     jc.p0 = joint.placement.translation();

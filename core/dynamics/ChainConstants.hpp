@@ -22,6 +22,7 @@ struct JointConstants {
   // Body origin in the parent frame: p(q) = p0 + q·pAxis (pAxis = 0 for revolute joints), m.
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
   Eigen::Vector3d pAxis = Eigen::Vector3d::Zero();
+  double armature = 0.0;  // kg·m² (kg), reflected rotor inertia: τ_i += armature·q̈_i
 };
 
 // Mass properties about the body-frame origin, body-frame axes.

@@ -40,6 +40,7 @@ void crba(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX
       K = mulVC(J, ji.axis);
     }
     data.D(i, i) = ji.prismatic ? dot(ji.axis, L) : dot(ji.axis, K);
+    if (ji.armature != 0.0) data.D(i, i) += ji.armature;  // rotor inertia
     for (int j = i - 1; j >= 0; --j) {
       const auto c = static_cast<std::size_t>(j + 1);
       L = mul(data.Rrel[c], L);

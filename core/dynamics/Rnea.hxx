@@ -60,6 +60,7 @@ void rnea(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX
     const auto k = static_cast<std::size_t>(i);
     const JointConstants& jc = data.chain.joints[k];
     data.tau(i) = jc.prismatic ? dot(jc.axis, data.force[k]) : dot(jc.axis, data.moment[k]);
+    if (jc.armature != 0.0) data.tau(i) += jc.armature * qdd(i);  // rotor inertia
     if (i > 0) {
       const V3 f = mul(data.Rrel[k], data.force[k]);
       data.force[k - 1] += f;

@@ -57,7 +57,7 @@ const json& defaults() {
 }
 
 const json& motorDefaults() {
-  static const json motor = {{"stallTorque", 0.0}, {"noLoadSpeed", 0.0}};
+  static const json motor = {{"stallTorque", 0.0}, {"noLoadSpeed", 0.0}, {"rotorInertia", 0.0}};
   return motor;
 }
 
@@ -240,6 +240,8 @@ Project fromDocument(const json& d, const std::string& baseDirectory, const std:
     MotorEntry motor;
     motor.stallTorque = positive(it.value()["stallTorque"], key + ".stallTorque", source);
     motor.noLoadSpeed = positive(it.value()["noLoadSpeed"], key + ".noLoadSpeed", source);
+    motor.rotorInertia = number(it.value()["rotorInertia"], key + ".rotorInertia", source);
+    if (motor.rotorInertia < 0.0) fail(source, key + ".rotorInertia", "must not be negative (kg·m²)");
     p.motors[it.key()] = motor;
   }
 
@@ -382,7 +384,9 @@ std::string projectToJson(const Project& p) {
   d["model"]["gravity"] = {p.gravity.x(), p.gravity.y(), p.gravity.z()};
   d["model"]["packagePath"] = p.packagePath;
   for (const auto& [joint, motor] : p.motors) {
-    d["motors"][joint] = {{"stallTorque", motor.stallTorque}, {"noLoadSpeed", motor.noLoadSpeed}};
+    d["motors"][joint] = {{"stallTorque", motor.stallTorque},
+                          {"noLoadSpeed", motor.noLoadSpeed},
+                          {"rotorInertia", motor.rotorInertia}};
   }
   d["task"] = {{"q0", p.task.q0Degrees},
                {"qf", p.task.qfDegrees},

@@ -23,8 +23,9 @@ enum class CostateFormulation { Paper, Exact };
 enum class SolverMethod { Collocation, Shooting };
 
 struct MotorEntry {
-  double stallTorque = 0.0;  // τs, N·m (revolute) or N (prismatic)
-  double noLoadSpeed = 0.0;  // ωm, rad/s or m/s
+  double stallTorque = 0.0;   // τs, N·m (revolute) or N (prismatic)
+  double noLoadSpeed = 0.0;   // ωm, rad/s or m/s
+  double rotorInertia = 0.0;  // kg·m² (kg), reflected through the gear (G²·Jm); 0 = none
 };
 
 struct TaskSettings {

@@ -24,9 +24,9 @@ enum class JointType { Revolute, Continuous, Prismatic };
 // Mass properties of one moving body, in that body's frame (the frame of the joint that
 // moves it). Fixed children are already merged in.
 struct BodyInertia {
-  double mass = 0.0;                                        // kg
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();            // m, body frame
-  Eigen::Matrix3d inertiaAtCom = Eigen::Matrix3d::Zero();   // kg·m², about com, body-frame axes
+  double mass = 0.0;                                       // kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();           // m, body frame
+  Eigen::Matrix3d inertiaAtCom = Eigen::Matrix3d::Zero();  // kg·m², about com, body-frame axes
 };
 
 struct Joint {
@@ -41,6 +41,9 @@ struct Joint {
   double upper = 0.0;     // rad or m
   double effort = 0.0;    // N·m or N, URDF <limit effort>; 0 when absent
   double velocity = 0.0;  // rad/s or m/s, URDF <limit velocity>; 0 when absent
+  // kg·m² (kg for prismatic joints): the motor's rotor inertia reflected through its gear,
+  // G²·Jm, added to D(q)'s diagonal. Not in URDF; set from the project's motor data.
+  double armature = 0.0;
   std::string childLink;  // the URDF link this joint moves
 };
 
@@ -49,8 +52,8 @@ struct RobotModel {
   std::string sourceFile;  // URDF path it was loaded from, for messages
   std::string rootLink;
   std::string tipLink;
-  std::vector<Joint> joints;        // root to tip, actuated joints only
-  std::vector<BodyInertia> bodies;  // bodies[i] is moved by joints[i]
+  std::vector<Joint> joints;                                   // root to tip, actuated joints only
+  std::vector<BodyInertia> bodies;                             // bodies[i] is moved by joints[i]
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);  // m/s², world frame
   // Where the payload point mass sits: a point in the tip body's frame (m). Its mass is a
   // runtime parameter (mp), never part of the model.

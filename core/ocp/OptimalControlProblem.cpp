@@ -59,6 +59,17 @@ OptimalControlProblem problemFromProject(const Project& project, std::shared_ptr
                      std::to_string(joint.effort) + ", no-load speed " + std::to_string(joint.velocity));
     }
   }
+  // Motor rotor inertias belong to the arm's dynamics: a copy of the model carries them.
+  bool armature = false;
+  for (const auto& entry : project.motors) armature = armature || entry.second.rotorInertia > 0.0;
+  if (armature) {
+    auto withRotors = std::make_shared<RobotModel>(*model);
+    for (auto& joint : withRotors->joints) {
+      const auto entry = project.motors.find(joint.name);
+      if (entry != project.motors.end()) joint.armature = entry->second.rotorInertia;
+    }
+    model = withRotors;
+  }
   p.q0 = toSi(project.task.q0Degrees, *model);
   p.qf = toSi(project.task.qfDegrees, *model);
   p.qd0 = toSi(project.task.qd0Degrees, *model);

@@ -1,5 +1,6 @@
 # Dynamics tests (issue 3).
 payload_add_gtest(core_dynamics_tests core
+  test_armature.cpp
   test_closed_form.cpp
   test_derivatives.cpp
   test_energy.cpp
