@@ -7,7 +7,11 @@ function(payload_add_qtest name source)
   target_link_libraries(${name} PRIVATE payload_studio_app Qt6::Test payload_warnings)
   target_compile_definitions(${name} PRIVATE PAYLOAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME widgets.${name} COMMAND ${name})
-  set_tests_properties(widgets.${name} PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  set_tests_properties(widgets.${name} PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endfunction()
 
-
+payload_add_qtest(studio_window test_studio_window.cpp)
+payload_add_qtest(studio_search test_studio_search.cpp)
+# The CSV test compares with payload-cli's own output.
+target_compile_definitions(studio_search PRIVATE PAYLOAD_CLI="$<TARGET_FILE:payload-cli>")
+add_dependencies(studio_search payload-cli)

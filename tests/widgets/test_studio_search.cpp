@@ -1,0 +1,162 @@
+// The maximum-payload search as the window runs it, and the CSV export, each against an
+// independent expectation (core's own search and solve, and payload-cli's output).
+#include "StudioTestSupport.hpp"
+
+#include "core/io/TrajectoryCsv.hpp"
+#include "core/ocp/MaxPayloadSearch.hpp"
+#include "widgets/ParameterPanel.hpp"
+#include "widgets/SolverController.hpp"
+#include "widgets/TorquePlot.hpp"
+#include "widgets/ValueControls.hpp"
+
+#include <qwt_plot_curve.h>
+#include <qwt_text.h>
+
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QLabel>
+#include <QProcess>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+
+using namespace payload;
+
+namespace {
+std::string readAll(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return {};
+  return f.readAll().toStdString();
+}
+}  // namespace
+
+class StudioSearchTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() { QCoreApplication::setOrganizationName(QStringLiteral("payload-studio-tests")); }
+
+  void findMaxPayloadShowsPapersValue() {
+    app::MainWindow window;
+    window.setLiveMaxPayload(false);
+    window.show();
+    QVERIFY(test::waitForSolution(window));
+    QSignalSpy finished(&window, &app::MainWindow::searchFinished);
+    QSignalSpy accepted(window.controller(), &widgets::SolverController::searchAccepted);
+    window.panel()->findMaxButton()->click();
+    QVERIFY(finished.wait(30000));
+    const auto result = finished.takeLast().at(1).value<widgets::SearchResultPtr>();
+    QCOMPARE(QString::fromStdString(result->status), QStringLiteral("found"));
+
+    // The label as the user reads it.
+    const QString text = window.panel()->maxPayloadLabel()->text();
+    const QRegularExpressionMatch m = QRegularExpression(QStringLiteral("mp_max = ([0-9.]+) kg")).match(text);
+    QVERIFY2(m.hasMatch(), qPrintable(text));
+    const double onScreen = m.captured(1).toDouble();
+    QVERIFY2(std::abs(onScreen - 5.53) <= 0.03, qPrintable(text));  // the paper's case (README: 5.53125 kg)
+    QVERIFY(!text.contains(QStringLiteral("stale")));
+
+    // Each accepted payload appeared as an overlay on the torque plot while it was found.
+    QVERIFY(accepted.count() >= 5);
+    int overlays = 0;
+    for (QwtPlotCurve* c : window.torquePlot()->curves())
+      if (QRegularExpression(QStringLiteral("^mp = [0-9.]+ kg$")).match(c->title().text()).hasMatch())
+        ++overlays;
+    QCOMPARE(overlays, 2 * static_cast<int>(result->accepted.size()));  // U1 and U2 of each accepted payload
+
+    // Core's own search of the same project agrees with what the window shows.
+    PayloadSearchOptions o;
+    o.solve = test::paperOptions();
+    const PayloadSearchResult core = findMaxPayload(test::paperProblem(), o);
+    QCOMPARE(QString::number(core.mpMax, 'f', 2), m.captured(1));
+  }
+
+  void liveMaxPayloadIsRecomputedAfterChanges() {
+    app::MainWindow window;
+    window.show();
+    QVERIFY(test::waitForSolution(window));
+    QLabel* label = window.panel()->maxPayloadLabel();
+    QTRY_VERIFY_WITH_TIMEOUT(label->text().startsWith(QStringLiteral("mp_max = ")) &&
+                                 !label->text().contains(QStringLiteral("stale")),
+                             20000);
+    const QString first = label->text();
+    // A longer travel time lets the arm carry more (torque bounds are met more easily).
+    window.panel()->tf()->spinBox()->setValue(1.3);
+    QTRY_VERIFY_WITH_TIMEOUT(label->text().contains(QStringLiteral("stale")), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(!label->text().contains(QStringLiteral("stale")) && label->text() != first,
+                             30000);
+    const double before = first.section(QLatin1Char(' '), 2, 2).toDouble();
+    const double after = label->text().section(QLatin1Char(' '), 2, 2).toDouble();
+    QVERIFY2(after > before, qPrintable(first + QStringLiteral(" → ") + label->text()));
+  }
+
+  void cancelStopsSearchWithin100ms() {
+    app::MainWindow window;
+    window.setLiveMaxPayload(false);
+    window.show();
+    QVERIFY(test::waitForSolution(window));
+    QSignalSpy accepted(window.controller(), &widgets::SolverController::searchAccepted);
+    QElapsedTimer clock;
+    qint64 stoppedAfter = -1;
+    connect(window.controller(), &widgets::SolverController::searchFinished, this,
+            [&](quint64, widgets::SearchKind, widgets::SearchResultPtr r) {
+              if (clock.isValid() && stoppedAfter < 0 && r->status == "cancelled")
+                stoppedAfter = clock.elapsed();
+            });
+    window.findMaxPayload();
+    QVERIFY(accepted.wait(20000));  // the search is under way
+    clock.start();
+    window.cancelSearch();
+    QTRY_VERIFY_WITH_TIMEOUT(stoppedAfter >= 0, 5000);
+    qInfo("cancel → finished signal: %lld ms", stoppedAfter);
+    QVERIFY2(stoppedAfter <= 100, qPrintable(QStringLiteral("stopped %1 ms after cancel").arg(stoppedAfter)));
+    QVERIFY(window.panel()->findMaxButton()->isEnabled());
+  }
+
+  void csvExportEqualsCoreAndCli() {
+    QTemporaryDir dir;
+    app::MainWindow window;
+    window.setLiveMaxPayload(false);
+    QVERIFY(test::waitForSolution(window));
+    const QString gui = dir.filePath(QStringLiteral("gui.csv"));
+    QVERIFY(window.exportCsv(gui));
+    const std::string exported = readAll(gui);
+    QVERIFY(exported.size() > 1000);
+
+    const OcpResult expected = solveOcp(test::paperProblem(), test::paperOptions());
+    QVERIFY(exported == trajectoryCsv(expected, widgets::kPlotSamples));
+
+    const QString cli = dir.filePath(QStringLiteral("cli.csv"));
+    QProcess process;
+    process.start(
+        QStringLiteral(PAYLOAD_CLI),
+        {QStringLiteral("solve"), QString::fromStdString(test::sourcePath("models/twolink/twolink.json")),
+         QStringLiteral("--csv"), cli});
+    QVERIFY(process.waitForFinished(30000));
+    QCOMPARE(process.exitCode(), 0);
+    QVERIFY2(readAll(cli) == exported, "payload-cli solve --csv differs from the window's export");
+  }
+
+  void savedProjectReopens() {
+    QTemporaryDir dir;
+    app::MainWindow window;
+    window.setLiveMaxPayload(false);
+    QVERIFY(test::waitForSolution(window));
+    window.panel()->mp()->spinBox()->setValue(3.5);
+    QTRY_VERIFY_WITH_TIMEOUT(window.currentResult()->problem.mp == 3.5, 20000);
+    const QString path = dir.filePath(QStringLiteral("saved.json"));
+    QVERIFY(window.saveProjectTo(path));
+    // The saved file is a project core reads back, URDF beside it, with the edited payload.
+    const Project p = loadProjectFile(path.toStdString());
+    QCOMPARE(p.mp, 3.5);
+    app::MainWindow second;
+    second.setLiveMaxPayload(false);
+    QVERIFY(second.openProject(path));
+    const widgets::ResultPtr r = test::waitForSolution(second);
+    QVERIFY(r && r->converged());
+    QCOMPARE(r->problem.mp, 3.5);
+  }
+};
+
+QTEST_MAIN(StudioSearchTest)
+#include "test_studio_search.moc"
