@@ -301,6 +301,7 @@ BvpSolution Shooter::run(const Eigen::VectorXd& t, const Eigen::MatrixXd& Y) {
   // Absolute tolerance per component from the guess's magnitudes.
   settings.absTol = settings.relTol * componentScale(Y, options_.absTol);
   settings.maxSteps = options_.maxStepsPerSegment;
+  settings.sensitivityErrorControl = options_.sensitivityErrorControl;
   settings.maxSwitches = options_.maxSwitchesPerSegment;
   settings.maxOutputGap = (tau_(M_) - tau_(0)) / (M_ * std::max(1, options_.outputPointsPerSegment));
   settings.switching = options_.switching;
@@ -336,6 +337,16 @@ BvpSolution Shooter::run(const Eigen::VectorXd& t, const Eigen::MatrixXd& Y) {
     if (const Outcome outcome = evaluate(S_, unused, true); outcome != Outcome::Ok) return failed(outcome);
     ++stats_.jacobianEvaluations;
     lastResidual_ = scaledMax(F, scale);
+    // Factor the equilibrated matrix R⁻¹ J C (C: the unknowns' scales, R: row maxima), so
+    // that costates 1e4 times the angles do not pass for singularity: J⁻¹ = C (R⁻¹JC)⁻¹ R⁻¹.
+    const Eigen::VectorXd columns = scale.replicate(M_ + 1, 1);
+    jac_ = jac_ * columns.asDiagonal();
+    Eigen::VectorXd rows = jac_.cwiseAbs().rowwise().maxCoeff();
+    if (!(rows.minCoeff() > 0.0)) {
+      return finish(BvpStatus::SingularJacobian, "not converged: the shooting Jacobian has a zero row");
+    }
+    rows = rows.cwiseInverse();
+    jac_ = rows.asDiagonal() * jac_;
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(jac_);
     const double rcond = lu.rcond();
     if (!(rcond > 1e-14)) {
@@ -343,7 +354,10 @@ BvpSolution Shooter::run(const Eigen::VectorXd& t, const Eigen::MatrixXd& Y) {
           BvpStatus::SingularJacobian,
           format("not converged: the shooting Jacobian is singular (reciprocal condition %.3g)", rcond));
     }
-    const Eigen::VectorXd step = -lu.solve(F);
+    auto solve = [&](const Eigen::VectorXd& rhs) -> Eigen::VectorXd {
+      return columns.asDiagonal() * lu.solve(rows.asDiagonal() * rhs);
+    };
+    const Eigen::VectorXd step = -solve(F);
     if (!step.allFinite())
       return finish(BvpStatus::SingularJacobian, "not converged: the shooting Jacobian is singular");
     const double stepNorm2 = scaledSquaredNorm(step, scale);
@@ -363,7 +377,7 @@ BvpSolution Shooter::run(const Eigen::VectorXd& t, const Eigen::MatrixXd& Y) {
       const Outcome o = evaluate(trial, trialF, false);
       if (o == Outcome::Stop) return finish(stopReason_, statusDescription(stopReason_));
       if (o == Outcome::Ok) {
-        const Eigen::VectorXd next = lu.solve(trialF);
+        const Eigen::VectorXd next = solve(trialF);
         if (next.allFinite() && scaledSquaredNorm(next, scale) <= (1.0 - 2.0 * alpha * kSigma) * stepNorm2) {
           accepted = true;
           nextCorrection = scaledMax(next, scale);

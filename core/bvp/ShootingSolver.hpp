@@ -39,6 +39,9 @@ struct ShootingOptions {
   double integratorTolFactor = 1e-4;
   int segments = 20;          // M
   bool nodesFromMesh = true;  // take the nodes from the guess's mesh points (warm starts) when it has ≥ M + 1
+  // Sensitivities in CVODES' error test: exact transition matrices across the switches
+  // (off: fewer steps, Newton on slightly inexact G_k).
+  bool sensitivityErrorControl = true;
   int maxNewtonIterations = 50;
   double maxTime_s = 60.0;  // wall-time cap, s
   long maxStepsPerSegment = 20000;
