@@ -6,6 +6,12 @@
 //   y_mid,i = (y_i + y_{i+1})/2 − h_i/8 · (f_{i+1} − f_i)
 //   Φ_i     = y_{i+1} − y_i − h_i/6 · (f_i + 4 f(t_mid,i, y_mid,i) + f_{i+1}) = 0
 // stacked after the d boundary conditions: r = [g(y_0, y_N); Φ_0; …; Φ_{N−1}].
+//
+// When every boundary condition involves only one end (separated conditions, as in the
+// optimal-control problems), the rows are reordered [g at t_0; Φ_0; …; Φ_{N−1}; g at t_N]
+// and the matrix is banded (bandwidths below d + p and 2d − p, p conditions at t_0):
+// it is factored by LAPACK's banded LU with partial pivoting (dgbtrf) in O(N d³).
+// Otherwise the general sparse LU is used.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -31,13 +37,17 @@ class CollocationSystem {
   // True when the last factorisation succeeded.
   bool factored() const { return factored_; }
   // Solves (∂r/∂Y) x = b with the last factorisation.
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return lu_.solve(b); }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  // True when the banded factorisation is in use.
+  bool banded() const { return banded_; }
 
   // Node slopes f(t_i, y_i) of the last evaluate().
   const Eigen::MatrixXd& slopes() const { return F_; }
 
  private:
   void assemble();
+  bool factorBanded();
+  bool separatedBoundaryConditions();
 
   BvpProblem& problem_;
   Eigen::VectorXd t_;
@@ -50,6 +60,13 @@ class CollocationSystem {
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
   bool patternAnalysed_ = false;
   bool factored_ = false;
+  // Banded path: bcRowOrder_ lists the boundary rows, those at t_0 first (p of them).
+  bool banded_ = false;
+  bool bandChecked_ = false;
+  int leftRows_ = 0, kl_ = 0, ku_ = 0, ldab_ = 0;
+  std::vector<int> bcRowOrder_;
+  std::vector<double> band_;
+  std::vector<int> pivots_;
 };
 
 }  // namespace payload::bvp

@@ -89,6 +89,25 @@ class BoundaryLayer : public BvpProblem {
   double epsilon_;
 };
 
+// y'' = y with a condition coupling both ends, y(0) + y(1) = 1, and y'(0) = 0:
+// y = cosh t / (1 + cosh 1). Not separated, so the general sparse LU is used.
+class CoupledEnds : public BvpProblem {
+ public:
+  int dimension() const override { return 2; }
+  void evaluate(double, const Eigen::VectorXd& y, Eigen::VectorXd& f, Eigen::MatrixXd* J) override {
+    f.resize(2);
+    f << y(1), y(0);
+    if (J) *J << 0, 1, 1, 0;
+  }
+  void boundary(const Eigen::VectorXd& ya, const Eigen::VectorXd& yb, Eigen::VectorXd& g, Eigen::MatrixXd* A,
+                Eigen::MatrixXd* B) override {
+    g.resize(2);
+    g << ya(0) + yb(0) - 1.0, ya(1);
+    if (A) *A << 1, 0, 0, 1;
+    if (B) *B << 1, 0, 0, 0;
+  }
+};
+
 Eigen::VectorXd uniformMesh(double a, double b, int n) { return Eigen::VectorXd::LinSpaced(n, a, b); }
 
 TEST(Collocation, HarmonicMatchesSine) {
@@ -101,6 +120,23 @@ TEST(Collocation, HarmonicMatchesSine) {
     EXPECT_NEAR(solution.sample(s)(0), std::sin(s), 1e-4);
     EXPECT_NEAR(solution.sample(s)(1), std::cos(s), 1e-3);
   }
+}
+
+TEST(Collocation, BandedAndSparseFactorisationsAgree) {
+  // Separated conditions take the banded LU, coupled ones the sparse LU; both solve.
+  Harmonic separated;
+  CollocationSystem banded(separated, uniformMesh(0, 1, 6));
+  Eigen::VectorXd r;
+  ASSERT_TRUE(banded.evaluate(Eigen::MatrixXd::Constant(2, 6, 0.3), r, true));
+  EXPECT_TRUE(banded.banded());
+  CoupledEnds coupled;
+  CollocationSystem sparse(coupled, uniformMesh(0, 1, 6));
+  ASSERT_TRUE(sparse.evaluate(Eigen::MatrixXd::Constant(2, 6, 0.3), r, true));
+  EXPECT_FALSE(sparse.banded());
+  const BvpSolution solution = solveCollocation(coupled, uniformMesh(0, 1, 5), Eigen::MatrixXd::Zero(2, 5));
+  ASSERT_TRUE(solution.converged()) << solution.message;
+  for (double t = 0; t <= 1.0; t += 0.05)
+    EXPECT_NEAR(solution.sample(t)(0), std::cosh(t) / (1 + std::cosh(1.0)), 1e-4);
 }
 
 TEST(Collocation, FourthOrderOnUniformMeshes) {
