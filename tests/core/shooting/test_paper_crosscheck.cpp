@@ -55,6 +55,19 @@ TEST(PaperCrossCheck, ShootingAndCollocationAgreeAtFourKilograms) {
   EXPECT_LE(costate, 1e-2 * size);
 }
 
+TEST(PumaCrossCheck, ShootingAndCollocationAgreeOnTheSixJointArm) {
+  // models/puma560/puma560.json: six joints, 24 unknowns per node, no limit active at 2 kg.
+  const auto puma = loadPaperCase({}, "models/puma560/puma560.json");
+  const OcpResult collocation = solveOcp(puma.problem, puma.options(SolverMethod::Collocation));
+  const OcpResult shooting = solveOcp(puma.problem, puma.options(SolverMethod::Shooting), &collocation);
+  ASSERT_TRUE(collocation.converged()) << collocation.bvp.message;
+  ASSERT_TRUE(shooting.converged()) << shooting.bvp.message;
+  EXPECT_LE(shooting.terminalError, puma.project.solver.epsilon);
+  const Deviation d = compare(collocation, shooting);
+  EXPECT_LE(d.q, 1e-3) << "rad";
+  EXPECT_LE(d.qd, 1e-3) << "rad/s";
+}
+
 TEST(PaperCrossCheck, WarmStartFromCollocationConvergesInFewSteps) {
   const auto paper = loadPaperCase({"weights.W2=0.05", "payload.mp=4"});
   const OcpResult collocation = solveOcp(paper.problem, paper.options(SolverMethod::Collocation));
