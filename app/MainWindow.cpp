@@ -314,12 +314,13 @@ void MainWindow::onSolved(quint64, ResultPtr result, TrajectoryPtr trajectory) {
     emit solutionShown(result);
   } else {
     stale_ = shown_ != nullptr;
-    solveStatus_->setText(
-        tr("Not converged: %1 %2 (%3)%4")
-            .arg(QString::fromLatin1(bvp::statusDescription(r.bvp.status)))
-            .arg(QString::fromStdString(r.bvp.message))
-            .arg(stats)
-            .arg(stale_ ? tr(" — the plots show the last good solution, stale") : QString()));
+    const QString reason = r.bvp.message.empty() ? QString::fromLatin1(bvp::statusDescription(r.bvp.status))
+                                                 : QString::fromStdString(r.bvp.message);
+    solveStatus_->setText(tr("%1Not converged (mp = %2 kg): %3 (%4)")
+                              .arg(stale_ ? tr("Stale — the plots show the last good solution. ") : QString())
+                              .arg(r.problem.mp, 0, 'f', 3)
+                              .arg(reason, stats));
+    solveStatus_->setToolTip(solveStatus_->text());
     solveStatus_->setStyleSheet(QStringLiteral("color: #b00000;"));
     refreshPlots();
     emit solveFailed(result);

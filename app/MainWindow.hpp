@@ -105,6 +105,7 @@ class MainWindow : public QMainWindow {
   void onSearchFinished(quint64 id, widgets::SearchKind kind, widgets::SearchResultPtr result);
   void startLiveSearch();
   void refreshPlots();
+  void addRunItem(const QString& label, const QColor& colour);
   void setTime(double t);
   void showError(const QString& text);
   void clearError();

@@ -67,7 +67,13 @@ void MainWindow::findMaxPayload() {
     return;
   }
   liveTimer_.stop();
-  searchRuns_.clear();
+  if (!searchRuns_.empty()) {  // a new search replaces the last one's overlays
+    searchRuns_.clear();
+    runList_->clear();
+    overlayCount_ = 0;
+    for (const Pinned& p : pinned_) addRunItem(p.label, p.colour);
+    overlayCount_ = static_cast<int>(pinned_.size());
+  }
   refreshPlots();
   searchStep_ = project_.solver.step;
   searchAccuracy_ = project_.solver.payloadAccuracy;
@@ -84,8 +90,10 @@ void MainWindow::cancelSearch() { controller_->cancelSearch(); }
 void MainWindow::onSearchAccepted(quint64, SearchKind kind, ResultPtr result, TrajectoryPtr trajectory) {
   if (kind != SearchKind::Explicit || !trajectory) return;
   // Each accepted payload's trajectory appears as it is found (the paper's Figs. 3–5).
-  searchRuns_.push_back({result, trajectory, tr("mp = %1 kg").arg(result->problem.mp, 0, 'f', 3),
-                         overlayColour(static_cast<int>(searchRuns_.size()))});
+  const QColor colour = overlayColour(overlayCount_++);
+  const QString label = tr("mp = %1 kg").arg(result->problem.mp, 0, 'f', 3);
+  searchRuns_.push_back({result, trajectory, label, colour});
+  addRunItem(label + tr(" (search)"), colour);
   panel_->setMaxPayloadBusy(tr("mp_max ≥ %1 kg (searching…)").arg(result->problem.mp, 0, 'f', 3));
   refreshPlots();
 }
@@ -106,6 +114,8 @@ void MainWindow::onSearchFinished(quint64 id, SearchKind kind, SearchResultPtr r
   const PayloadSearchResult& r = *result;
   const bool cancelled = r.status == "cancelled";
   if (kind == SearchKind::Explicit) {
+    progressLabel_->clear();
+    path_->setIterate({});
     searchProgress_->hide();
     cancelButton_->hide();
     panel_->findMaxButton()->setEnabled(true);
@@ -134,12 +144,17 @@ void MainWindow::pinCurrentRun() {
   const QString label =
       tr("mp = %1 kg, %2").arg(shown_->problem.mp, 0, 'f', 2).arg(weightsLabel(shown_->problem));
   pinned_.push_back({shown_, shownTrajectory_, label, colour});
+  addRunItem(label, colour);
+  refreshPlots();
+}
+
+void MainWindow::addRunItem(const QString& label, const QColor& colour) {
   auto* item = new QListWidgetItem(label);
   QPixmap swatch(12, 12);
   swatch.fill(colour);
   item->setIcon(QIcon(swatch));
   runList_->addItem(item);
-  refreshPlots();
+  runList_->scrollToBottom();
 }
 
 void MainWindow::clearOverlays() {

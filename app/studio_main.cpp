@@ -43,27 +43,20 @@ int main(int argc, char** argv) {
 
   auto* panel = window.panel();
   if (parser.isSet(pinW2)) {
-    // Solve each W2 in turn, pinning the previous solution when the next one is asked for.
+    // Solve with each W2 in turn (both diagonals); pin every solution but the last, which
+    // stays the current run (the paper's Figs. 6–8).
     auto values = std::make_shared<QStringList>(parser.value(pinW2).split(QLatin1Char(',')));
-    auto step = std::make_shared<std::function<void()>>();
-    *step = [&window, panel, values, step] {
-      if (values->isEmpty()) return;
-      const double w2 = values->takeFirst().toDouble();
-      for (int i = 0; i < 2; ++i)
-        if (auto* s = panel->weight(QStringLiteral("W2"), i)) s->setValue(w2);
-      window.solveNow();
-    };
-    QObject::connect(&window, &payload::app::MainWindow::solutionShown, &window, [&window, values, step] {
-      if (values->isEmpty() && !window.property("pinnedLast").toBool()) {
-        window.setProperty("pinnedLast", true);
-        window.pinCurrentRun();
-        return;
-      }
-      if (values->isEmpty()) return;
-      window.pinCurrentRun();
-      (*step)();
-    });
-    QTimer::singleShot(0, &window, [step] { (*step)(); });
+    auto asked = std::make_shared<bool>(false);
+    QObject::connect(&window, &payload::app::MainWindow::solutionShown, &window,
+                     [&window, panel, values, asked] {
+                       if (*asked) window.pinCurrentRun();
+                       if (values->isEmpty()) return;
+                       const double w2 = values->takeFirst().toDouble();
+                       for (int i = 0; i < 2; ++i)
+                         if (auto* s = panel->weight(QStringLiteral("W2"), i)) s->setValue(w2);
+                       *asked = !values->isEmpty();
+                       window.solveNow();
+                     });
   }
   if (parser.isSet(failMp)) {
     const double mp = parser.value(failMp).toDouble();

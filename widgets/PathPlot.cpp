@@ -7,6 +7,7 @@
 #include <qwt_plot_curve.h>
 #include <qwt_plot_zoomer.h>
 #include <qwt_symbol.h>
+#include <qwt_text.h>
 
 namespace payload::widgets {
 
@@ -108,7 +109,8 @@ void PathPlot::rebuild(const PlotRuns& runs) {
   auto x = [](const Trajectory& t, Eigen::Index i) { return t.payload(0, i); };
   auto z = [](const Trajectory& t, Eigen::Index i) { return t.payload(2, i); };
   for (const PlotRun& o : runs.overlays)
-    addCurve(new TrajectorySeries(o.trajectory, z, x), QPen(o.colour, 1.2), o.label, true);
+    addCurve(new TrajectorySeries(o.trajectory, z, x), QPen(o.colour, 1.2), o.label,
+             false);  // named in the run list
   if (runs.current)
     addCurve(new TrajectorySeries(runs.current, z, x), currentPen(QColor(20, 20, 20), Qt::SolidLine, 2.0),
              tr("path"), true);
@@ -126,12 +128,16 @@ void PathPlot::fitEqualAspect() {
     if (r.width() < 0 || r.height() < 0) return;
     box = box.isNull() ? r : box.united(r);
   };
-  for (QwtPlotCurve* c : fixed_) grow(c->boundingRect());
+  // The arms and paths fill the view; the workspace outline may run beyond it.
+  for (QwtPlotCurve* c : fixed_)
+    if (c->title().text() != tr("workspace")) grow(c->boundingRect());
   for (QwtPlotCurve* c : curves()) grow(c->boundingRect());
+  if (box.isNull())
+    for (QwtPlotCurve* c : fixed_) grow(c->boundingRect());
   if (box.isNull()) return;
   const QSize canvasSize = canvas()->contentsRect().size();
   if (canvasSize.width() <= 0 || canvasSize.height() <= 0) return;
-  const double margin = 0.05 * std::max(box.width(), box.height()) + 1e-3;
+  const double margin = 0.12 * std::max(box.width(), box.height()) + 1e-3;
   box.adjust(-margin, -margin, margin, margin);
   const double pxPerM = std::min(canvasSize.width() / box.width(), canvasSize.height() / box.height());
   const double w = canvasSize.width() / pxPerM, h = canvasSize.height() / pxPerM;

@@ -2,6 +2,7 @@
 
 #include "widgets/TrajectorySeries.hpp"
 
+#include <qwt_plot_zoomer.h>
 #include <qwt_text.h>
 
 namespace payload::widgets {
@@ -14,7 +15,9 @@ SwitchingPlot::SwitchingPlot(QWidget* parent)
 
 void SwitchingPlot::rebuild(const PlotRuns& runs) {
   spread_ = 0.0;
+  band_ = 0.0;
   if (!runs.current) return;
+  band_ = std::max(runs.current->Uplus.cwiseAbs().maxCoeff(), runs.current->Uminus.cwiseAbs().maxCoeff());
   const TrajectoryPtr& tr = runs.current;
   const int n = static_cast<int>(tr->q.rows());
   for (int i = 0; i < n; ++i) {
@@ -34,6 +37,16 @@ void SwitchingPlot::rebuild(const PlotRuns& runs) {
     setFooter(QwtText(QStringLiteral("H spread (max − min) = %1 (%2 % of max |H|)")
                           .arg(spread_, 0, 'g', 3)
                           .arg(100.0 * spread_ / scale, 0, 'g', 3)));
+  }
+}
+
+void SwitchingPlot::resetZoom() {
+  if (zoomer()->zoomRectIndex() != 0) return;
+  TimePlot::resetZoom();
+  if (band_ > 0.0) {
+    setAxisScale(QwtAxis::YLeft, -1.5 * band_, 1.5 * band_);
+    updateAxes();
+    zoomer()->setZoomBase(false);
   }
 }
 

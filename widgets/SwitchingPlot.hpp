@@ -17,9 +17,13 @@ class SwitchingPlot : public TimePlot {
 
  protected:
   void rebuild(const PlotRuns& runs) override;
+  // The left axis spans the torque band (±1.5 max |U±|): a switching function far outside
+  // it only says "saturated", and would flatten the band to a line.
+  void resetZoom() override;
 
  private:
   double spread_ = 0.0;
+  double band_ = 0.0;  // N·m, max |U±| of the current run
 };
 
 }  // namespace payload::widgets

@@ -14,7 +14,7 @@ void TorquePlot::rebuild(const PlotRuns& runs) {
     for (int i = 0; i < n; ++i) {
       const Qt::PenStyle style = i == 0 ? Qt::SolidLine : Qt::DashDotLine;
       addCurve(new TrajectorySeries(o.trajectory, rowOf(&Trajectory::U, i)), QPen(o.colour, 1.2, style),
-               o.label, i == 0);
+               o.label, false);  // overlays are named in the run list
       addCurve(new TrajectorySeries(o.trajectory, rowOf(&Trajectory::Uplus, i)),
                QPen(o.colour, 0.8, Qt::DotLine), o.label + QStringLiteral(" U%1+").arg(i + 1), false);
       addCurve(new TrajectorySeries(o.trajectory, rowOf(&Trajectory::Uminus, i)),

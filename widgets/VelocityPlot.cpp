@@ -12,7 +12,8 @@ void VelocityPlot::rebuild(const PlotRuns& runs) {
     const int n = static_cast<int>(o.trajectory->qd.rows());
     for (int i = 0; i < n; ++i)
       addCurve(new TrajectorySeries(o.trajectory, rowOf(&Trajectory::qd, i)),
-               QPen(o.colour, 1.2, i == 0 ? Qt::SolidLine : Qt::DashDotLine), o.label, i == 0);
+               QPen(o.colour, 1.2, i == 0 ? Qt::SolidLine : Qt::DashDotLine), o.label,
+               false);  // overlays are named in the run list
   }
   if (!runs.current) return;
   for (int i = 0; i < runs.current->qd.rows(); ++i)

@@ -152,8 +152,8 @@ class StudioWindowTest : public QObject {
     QVERIFY(failed.wait(30000));
     QVERIFY(window.isStale());
     QCOMPARE(window.currentResult(), good);
-    QVERIFY2(window.statusText().contains(QStringLiteral("stale")), qPrintable(window.statusText()));
-    QVERIFY(window.statusText().startsWith(QStringLiteral("Not converged")));
+    QVERIFY2(window.statusText().startsWith(QStringLiteral("Stale")), qPrintable(window.statusText()));
+    QVERIFY(window.statusText().contains(QStringLiteral("Not converged")));
   }
 };
 
