@@ -26,9 +26,10 @@ HamiltonianSystem::HamiltonianSystem(const OptimalControlProblem& problem)
   }
   workspace_ = std::make_unique<DynamicsWorkspace>(*model_);
   terms_ = std::make_unique<CostateTerms>(n_);
-  for (Eigen::VectorXd* v : {&q_, &qd_, &nu1_, &nu2_, &N_, &a_, &U_, &Uplus_, &Uminus_, &Zn_}) v->resize(n_);
+  for (Eigen::VectorXd* v : {&q_, &qd_, &nu1_, &nu2_, &N_, &a_, &U_, &Uplus_, &Uminus_, &Zn_, &dHdU_}) v->resize(n_);
   Z_.resize(n_, n_);
   dU_.resize(n_, 4 * n_);
+  dHdU_dy_.resize(n_, 4 * n_);
   saturated_.resize(n_);
 }
 
@@ -77,11 +78,11 @@ void HamiltonianSystem::evaluate(double, const Eigen::VectorXd& y, Eigen::Vector
   // Exact formulation: on a saturated component U_i = U±_i(X2), so −dH/dX2 gains
   // −(∂H/∂U_i)(∂U±_i/∂X2) = +K2_i (R U + Zᵀ λ2)_i.
   const bool exact = problem_.costates == CostateFormulation::Exact;
-  Eigen::VectorXd dHdU;
   if (exact) {
-    dHdU.noalias() = Rs_ * U_ + Zn_;
+    dHdU_.noalias() = Rs_ * U_;
+    dHdU_ += Zn_;
     for (int i = 0; i < n; ++i) {
-      if (saturated_(i) != 0) f(3 * n + i) += K2_(i) * dHdU(i);
+      if (saturated_(i) != 0) f(3 * n + i) += K2_(i) * dHdU_(i);
     }
   }
   if (!J) return;
@@ -116,11 +117,11 @@ void HamiltonianSystem::evaluate(double, const Eigen::VectorXd& y, Eigen::Vector
   jac.block(3 * n, 3 * n, n, n) = -c.dqdd_dqd.transpose();
   if (exact) {
     // d/dy of K2_i (R U + Z λ2)_i on saturated rows.
-    Eigen::MatrixXd dHdU_dy = Rs_ * dU_;
-    dHdU_dy.block(0, 0, n, n) += c.dZlambda_dq;
-    dHdU_dy.block(0, 3 * n, n, n) += c.Z;
+    dHdU_dy_.noalias() = Rs_ * dU_;
+    dHdU_dy_.block(0, 0, n, n) += c.dZlambda_dq;
+    dHdU_dy_.block(0, 3 * n, n, n) += c.Z;
     for (int i = 0; i < n; ++i) {
-      if (saturated_(i) != 0) jac.row(3 * n + i) += K2_(i) * dHdU_dy.row(i);
+      if (saturated_(i) != 0) jac.row(3 * n + i) += K2_(i) * dHdU_dy_.row(i);
     }
   }
 }

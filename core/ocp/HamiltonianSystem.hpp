@@ -62,8 +62,8 @@ class HamiltonianSystem : public bvp::BvpProblem {
   std::unique_ptr<DynamicsWorkspace> workspace_;
   std::unique_ptr<CostateTerms> terms_;
   // Scratch.
-  Eigen::VectorXd q_, qd_, nu1_, nu2_, N_, a_, U_, Uplus_, Uminus_, Zn_;
-  Eigen::MatrixXd Z_, dU_;
+  Eigen::VectorXd q_, qd_, nu1_, nu2_, N_, a_, U_, Uplus_, Uminus_, Zn_, dHdU_;
+  Eigen::MatrixXd Z_, dU_, dHdU_dy_;
   Eigen::VectorXi saturated_;
 };
 
