@@ -11,3 +11,11 @@ add_executable(bench_solver bench_solver.cpp)
 target_link_libraries(bench_solver PRIVATE payload_core benchmark::benchmark payload_warnings)
 target_compile_definitions(bench_solver PRIVATE PAYLOAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(bench_solver PRIVATE ${PROJECT_SOURCE_DIR})
+
+# GUI responsiveness while a slider is dragged (docs/gui.md).
+if(PAYLOAD_BUILD_GUI)
+  add_executable(bench_gui_responsiveness bench_gui_responsiveness.cpp)
+  set_target_properties(bench_gui_responsiveness PROPERTIES AUTOMOC ON)
+  find_package(Qt6 REQUIRED COMPONENTS Test)
+  target_link_libraries(bench_gui_responsiveness PRIVATE payload_studio_app Qt6::Test payload_warnings)
+endif()

@@ -1,0 +1,90 @@
+// Responsiveness of payload-studio while a slider is dragged (not a pass/fail test):
+// drags the W2[1,1] slider back and forth for 5 s on the paper's case, as a mouse would
+// (one move every 16 ms, slider held down), and reports
+//   - the worst event-loop stall: lateness of a 5 ms QTimer (goal ≤ 50 ms);
+//   - distinct solutions drawn per second (goal ≥ 10).
+// Run: QT_QPA_PLATFORM=offscreen build/bin/bench_gui_responsiveness [seconds]
+#include "app/MainWindow.hpp"
+#include "widgets/ParameterPanel.hpp"
+#include "widgets/TorquePlot.hpp"
+#include "widgets/ValueControls.hpp"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTimer>
+
+#include <algorithm>
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  QApplication application(argc, argv);
+  QCoreApplication::setOrganizationName(QStringLiteral("payload-studio-bench"));
+  const double seconds = argc > 1 ? std::atof(argv[1]) : 5.0;
+
+  payload::app::MainWindow window;
+  window.setLiveMaxPayload(true);  // as a user has it: the live maximum payload runs too
+  window.show();
+  {
+    QSignalSpy first(&window, &payload::app::MainWindow::solutionShown);
+    if (!first.wait(20000)) {
+      std::fprintf(stderr, "no first solution within 20 s\n");
+      return 1;
+    }
+  }
+
+  // Distinct solutions drawn: those whose W2 differs from the one drawn before (the drag
+  // goes back and forth, so the same W2 may come back later: that is a new solution too).
+  int distinct = 0;
+  double lastW2 = -1.0;
+  int shown = 0;
+  QObject::connect(&window, &payload::app::MainWindow::solutionShown, &window,
+                   [&](const payload::widgets::ResultPtr& r) {
+                     ++shown;
+                     if (r->problem.W2(0, 0) != lastW2) ++distinct;
+                     lastW2 = r->problem.W2(0, 0);
+                   });
+
+  // Event-loop stall probe.
+  QElapsedTimer clock;
+  clock.start();
+  qint64 lastTick = clock.elapsed();
+  qint64 worstLateness = 0;
+  QTimer probe;
+  probe.setInterval(5);  // ms
+  QObject::connect(&probe, &QTimer::timeout, [&] {
+    const qint64 now = clock.elapsed();
+    worstLateness = std::max(worstLateness, now - lastTick - 5);
+    lastTick = now;
+  });
+  probe.start();
+
+  QSlider* slider = window.panel()->weight(QStringLiteral("W2"), 0)->slider();
+  slider->setSliderDown(true);
+  int position = 0, direction = 1;
+  QTimer drag;
+  drag.setInterval(16);  // ms, one mouse move per frame
+  QObject::connect(&drag, &QTimer::timeout, [&] {
+    position += 4 * direction;
+    if (position >= 300 || position <= 0) direction = -direction;
+    slider->setValue(position);
+  });
+  const qint64 start = clock.elapsed();
+  drag.start();
+  QTimer::singleShot(static_cast<int>(seconds * 1000), &application, [&] {
+    drag.stop();
+    slider->setSliderDown(false);
+    QCoreApplication::quit();
+  });
+  QApplication::exec();
+  const double elapsed = (clock.elapsed() - start) / 1000.0;
+  std::printf("drag of the W2[1,1] slider for %.1f s (paper's two-link case, live mp_max on)\n", elapsed);
+  std::printf("worst event-loop stall (5 ms QTimer lateness): %lld ms (goal <= 50 ms)\n",
+              static_cast<long long>(worstLateness));
+  std::printf("solutions drawn: %d, distinct: %d, %.1f distinct per second (goal >= 10)\n", shown, distinct,
+              distinct / elapsed);
+  std::printf("torque plot replots: %d (%.1f per second, batched to <= ~33)\n",
+              window.torquePlot()->replotCount(), window.torquePlot()->replotCount() / elapsed);
+  return 0;
+}
