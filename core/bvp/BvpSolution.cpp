@@ -33,7 +33,7 @@ const char* statusDescription(BvpStatus status) {
     case BvpStatus::Converged:
       return "converged";
     case BvpStatus::SingularJacobian:
-      return "not converged: the collocation Jacobian is singular";
+      return "not converged: the Newton matrix is singular";
     case BvpStatus::NewtonStalled:
       return "not converged: Newton's method stalled";
     case BvpStatus::NodeCap:
