@@ -14,6 +14,7 @@ add_subdirectory(bvp)
 add_subdirectory(io)
 add_subdirectory(ocp)
 add_subdirectory(sim)
+add_subdirectory(direct)
 
 target_include_directories(payload_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(payload_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})

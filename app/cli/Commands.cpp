@@ -1,7 +1,9 @@
 #include "app/cli/Commands.hpp"
 
+#include "app/cli/LimitCommand.hpp"
 #include "app/cli/ModelCommand.hpp"
 #include "app/cli/SolveCommands.hpp"
+#include "app/cli/SweepCommand.hpp"
 
 namespace payload::cli {
 
@@ -10,6 +12,8 @@ const std::vector<Command>& commands() {
       {"solve", "solve the optimal-control problem of a project at its payload", runSolveCommand},
       {"maxpayload", "find the largest payload for a project's task (the paper's algorithm)",
        runMaxPayloadCommand},
+      {"limit", "the arm's true maximum payload by direct transcription (IPOPT)", runLimitCommand},
+      {"sweep", "mp_max over a list of values of any project key, in parallel", runSweepCommand},
       {"model", "print an arm's chain, masses, limits and motor data", runModelCommand},
   };
   return all;

@@ -1,0 +1,209 @@
+#include "app/cli/LimitCommand.hpp"
+
+#include "core/direct/DirectLimit.hpp"
+#include "core/direct/ParameterSweep.hpp"
+#include "core/io/AtomicFile.hpp"
+#include "core/model/UrdfLoader.hpp"
+#include "core/ocp/MaxPayloadSearch.hpp"
+#include "core/ocp/OcpResult.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace payload::cli {
+
+LoadedProject loadProjectForCli(const std::string& path, const std::vector<std::string>& overrides,
+                                bool notes) {
+  LoadedProject out;
+  out.project = loadProjectFile(path, overrides);
+  UrdfOptions urdf;
+  urdf.tipLink = out.project.tipLink;
+  urdf.payloadOffset = out.project.payloadOffset;
+  urdf.gravity = out.project.gravity;
+  auto model = std::make_shared<const RobotModel>(loadUrdfFile(out.project.urdfPath, urdf));
+  std::vector<std::string> log;
+  out.problem = problemFromProject(out.project, model, &log);
+  if (notes)
+    for (const auto& line : log) std::fprintf(stderr, "note: %s\n", line.c_str());
+  return out;
+}
+
+namespace {
+
+using nlohmann::json;
+
+class UsageError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+struct LimitArguments {
+  std::string project;
+  std::vector<std::string> overrides;
+  std::string csv;
+  int intervals = 20;
+  bool warm = true;
+  bool json = false;
+};
+
+int wholeNumber(const std::string& flag, const std::string& text, int lo, int hi) {
+  try {
+    size_t used = 0;
+    const int v = std::stoi(text, &used);
+    if (used == text.size() && v >= lo && v <= hi) return v;
+  } catch (const std::exception&) {
+  }
+  throw UsageError(flag + " needs a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                   ", got '" + text + "'");
+}
+
+LimitArguments parse(const Arguments& args) {
+  LimitArguments out;
+  for (size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    auto value = [&](const char* flag) -> std::string {
+      if (k + 1 >= args.size()) throw UsageError(std::string(flag) + " needs a value");
+      return args[++k];
+    };
+    if (a == "--set")
+      out.overrides.push_back(value("--set"));
+    else if (a.rfind("--set=", 0) == 0)
+      out.overrides.push_back(a.substr(6));
+    else if (a == "--csv")
+      out.csv = value("--csv");
+    else if (a == "--json")
+      out.json = true;
+    else if (a == "--no-warm")
+      out.warm = false;
+    else if (a == "--intervals")
+      out.intervals = wholeNumber("--intervals", value("--intervals"), 2, 5000);
+    else if (a == "-h" || a == "--help") {
+      std::printf(
+          "Usage: payload-cli limit PROJECT [--set KEY=VALUE]... [--intervals N] [--no-warm] [--csv FILE] "
+          "[--json]\n"
+          "  the arm's true maximum payload for the task by direct transcription (Hermite-Simpson, IPOPT),\n"
+          "  mesh doubled from N intervals (default 20) until mp_limit moves by less than 1e-3 kg\n"
+          "  --set KEY=VALUE  override a project key (as for solve)\n"
+          "  --no-warm        start from an inverse-dynamics guess, not the indirect solution\n"
+          "  --csv FILE       write t, q, qd, U at the collocation points of the finest mesh\n"
+          "  --json           one JSON object on stdout\n");
+      throw UsageError("");
+    } else if (!a.empty() && a[0] == '-')
+      throw UsageError("unknown option '" + a + "'");
+    else if (out.project.empty())
+      out.project = a;
+    else
+      throw UsageError("one project file only (got '" + out.project + "' and '" + a + "')");
+  }
+  if (out.project.empty()) throw UsageError("usage: payload-cli limit PROJECT [options] (see --help)");
+  return out;
+}
+
+std::string limitCsv(const direct::LimitResult& r) {
+  std::ostringstream s;
+  s.precision(10);
+  const int n = static_cast<int>(r.q.rows());
+  s << "t";
+  for (int i = 1; i <= n; ++i) s << ",q" << i;
+  for (int i = 1; i <= n; ++i) s << ",qd" << i;
+  for (int i = 1; i <= n; ++i) s << ",U" << i;
+  s << "\n";
+  for (int j = 0; j < r.t.size(); ++j) {
+    s << r.t(j);
+    for (int i = 0; i < n; ++i) s << "," << r.q(i, j);
+    for (int i = 0; i < n; ++i) s << "," << r.qd(i, j);
+    for (int i = 0; i < n; ++i) s << "," << r.U(i, j);
+    s << "\n";
+  }
+  return s.str();
+}
+
+int body(const LimitArguments& a) {
+  const LoadedProject l = loadProjectForCli(a.project, a.overrides);
+  direct::LimitOptions options;
+  options.intervals = a.intervals;
+  options.timeCap = l.project.solver.searchTimeCap;
+  int lastMesh = 0;
+  options.progress = [&](const direct::LimitProgress& p) {
+    if (p.intervals != lastMesh) {
+      std::fprintf(stderr, "%s%d intervals:", lastMesh ? "\n" : "", p.intervals);
+      lastMesh = p.intervals;
+    }
+    if (p.iteration % 50 == 0) std::fprintf(stderr, " %.4g", p.mp);
+  };
+  direct::WarmStart warm;
+  bool haveWarm = false;
+  double mpMax = 0.0;
+  if (a.warm) {
+    const PayloadSearchResult search = findMaxPayload(l.problem, direct::searchOptionsFrom(l.project.solver));
+    if (search.final()) {
+      warm = direct::warmStartFrom(*search.final());
+      haveWarm = true;
+      mpMax = search.mpMax;
+      std::fprintf(stderr, "warm start: indirect mp_max %.5g kg (%s)\n", search.mpMax, search.status.c_str());
+    }
+  }
+  const direct::LimitResult r = direct::findPayloadLimit(l.problem, options, haveWarm ? &warm : nullptr);
+  std::fprintf(stderr, "%s%s\n", lastMesh ? "\n" : "", r.message.c_str());
+  if (!a.csv.empty() && r.intervals > 0) {
+    writeFileAtomically(a.csv, limitCsv(r));
+    std::fprintf(stderr, "wrote %s (%d points)\n", a.csv.c_str(), r.meshPoints);
+  }
+  if (a.json) {
+    json meshes = json::array();
+    for (const auto& m : r.meshes)
+      meshes.push_back({{"intervals", m.intervals},
+                        {"mp", m.mp},
+                        {"iterations", m.iterations},
+                        {"time_s", m.time_s},
+                        {"largest_defect", m.largestDefect},
+                        {"status", m.status}});
+    json j = {{"status", r.status},
+              {"message", r.message},
+              {"mp_limit", r.intervals > 0 ? json(r.mpLimit) : json(nullptr)},
+              {"intervals", r.intervals},
+              {"mesh_points", r.meshPoints},
+              {"iterations", r.iterations},
+              {"time_s", r.time_s},
+              {"transcription", "hermite-simpson"},
+              {"hessian", options.exactHessian ? "exact (mp row by central difference)" : "limited-memory"},
+              {"warm_start", haveWarm ? "indirect" : "inverse-dynamics"},
+              {"meshes", meshes}};
+    if (haveWarm) j["indirect_mp_max"] = mpMax;
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("status: %s\n", r.status.c_str());
+    if (r.intervals > 0) std::printf("mp_limit: %.5g kg\n", r.mpLimit);
+    std::printf("mesh: %d intervals (%d points)\niterations: %d\ntime: %.3f s\n", r.intervals, r.meshPoints,
+                r.iterations, r.time_s);
+    for (const auto& m : r.meshes)
+      std::printf("  N = %4d: mp = %.6f kg, %d iterations, %.2f s, %s\n", m.intervals, m.mp, m.iterations,
+                  m.time_s, m.status.c_str());
+  }
+  return r.ok ? 0 : 1;
+}
+
+}  // namespace
+
+int runLimitCommand(const Arguments& args) {
+  LimitArguments a;
+  try {
+    a = parse(args);
+  } catch (const UsageError& error) {
+    if (error.what()[0] == '\0') return 0;
+    std::fprintf(stderr, "payload-cli limit: %s\n", error.what());
+    return 2;
+  }
+  try {
+    return body(a);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "payload-cli limit: %s\n", error.what());
+    return 2;
+  }
+}
+
+}  // namespace payload::cli

@@ -1,0 +1,231 @@
+#include "app/cli/SweepCommand.hpp"
+
+#include "app/cli/LimitCommand.hpp"
+#include "core/direct/ParameterSweep.hpp"
+#include "core/io/AtomicFile.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace payload::cli {
+
+namespace {
+
+using nlohmann::json;
+
+class UsageError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+struct SweepArguments {
+  std::string project;
+  std::vector<std::string> overrides;
+  std::string param;
+  std::vector<std::string> values;
+  std::vector<std::string> costates;  // empty: the project's own
+  std::string csv;
+  int threads = 0;  // 0: hardware concurrency
+  bool limit = false;
+  int intervals = 20;
+  bool json = false;
+};
+
+// Splits at top-level commas, so a JSON array value ([30,-90]) stays whole.
+std::vector<std::string> splitList(const std::string& text, const char* flag) {
+  std::vector<std::string> out;
+  std::string item;
+  int depth = 0;
+  for (char c : text) {
+    if (c == '[' || c == '{') ++depth;
+    if (c == ']' || c == '}') --depth;
+    if (c == ',' && depth == 0) {
+      out.push_back(item);
+      item.clear();
+    } else {
+      item += c;
+    }
+  }
+  out.push_back(item);
+  for (const auto& v : out)
+    if (v.empty()) throw UsageError(std::string(flag) + ": empty entry in '" + text + "'");
+  return out;
+}
+
+int wholeNumber(const std::string& flag, const std::string& text, int lo, int hi) {
+  try {
+    size_t used = 0;
+    const int v = std::stoi(text, &used);
+    if (used == text.size() && v >= lo && v <= hi) return v;
+  } catch (const std::exception&) {
+  }
+  throw UsageError(flag + " needs a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                   ", got '" + text + "'");
+}
+
+SweepArguments parse(const Arguments& args) {
+  SweepArguments out;
+  for (size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    auto value = [&](const char* flag) -> std::string {
+      if (k + 1 >= args.size()) throw UsageError(std::string(flag) + " needs a value");
+      return args[++k];
+    };
+    if (a == "--set")
+      out.overrides.push_back(value("--set"));
+    else if (a.rfind("--set=", 0) == 0)
+      out.overrides.push_back(a.substr(6));
+    else if (a == "--param")
+      out.param = value("--param");
+    else if (a == "--values")
+      out.values = splitList(value("--values"), "--values");
+    else if (a == "--costates") {
+      out.costates = splitList(value("--costates"), "--costates");
+      for (const auto& c : out.costates)
+        if (c != "paper" && c != "exact") throw UsageError("--costates: '" + c + "' is not paper or exact");
+    } else if (a == "--csv")
+      out.csv = value("--csv");
+    else if (a == "--json")
+      out.json = true;
+    else if (a == "--limit")
+      out.limit = true;
+    else if (a == "--threads")
+      out.threads = wholeNumber("--threads", value("--threads"), 1, 1024);
+    else if (a == "--intervals")
+      out.intervals = wholeNumber("--intervals", value("--intervals"), 2, 5000);
+    else if (a == "-h" || a == "--help") {
+      std::printf(
+          "Usage: payload-cli sweep PROJECT --param KEY --values V1,V2,... [--costates paper,exact]\n"
+          "                         [--set KEY=VALUE]... [--threads N] [--limit] [--intervals N]\n"
+          "                         [--csv FILE] [--json]\n"
+          "  mp_max (the paper's search) for each VALUE of project key KEY (a --set path, e.g.\n"
+          "  weights.W2, weights.R, task.tf), each formulation; points are independent and run on\n"
+          "  --threads threads (default: all cores), with results identical to --threads 1\n"
+          "  --limit  also the direct limit mp_limit per value (slow; see payload-cli limit)\n");
+      throw UsageError("");
+    } else if (!a.empty() && a[0] == '-')
+      throw UsageError("unknown option '" + a + "'");
+    else if (out.project.empty())
+      out.project = a;
+    else
+      throw UsageError("one project file only (got '" + out.project + "' and '" + a + "')");
+  }
+  if (out.project.empty() || out.param.empty() || out.values.empty())
+    throw UsageError("usage: payload-cli sweep PROJECT --param KEY --values V1,V2,... (see --help)");
+  return out;
+}
+
+json valueJson(const std::string& text) {
+  try {
+    return json::parse(text);
+  } catch (const std::exception&) {
+    return text;
+  }
+}
+
+int body(const SweepArguments& a) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<std::string> formulations =
+      a.costates.empty() ? std::vector<std::string>{""} : a.costates;
+  // Load every point first (serially): a bad key or value fails before any solve.
+  std::vector<direct::SweepJob> jobs;
+  std::vector<std::string> jobValue, jobCostates;
+  for (const auto& v : a.values) {
+    for (size_t f = 0; f < formulations.size(); ++f) {
+      std::vector<std::string> overrides = a.overrides;
+      if (!formulations[f].empty()) overrides.push_back("solver.costates=\"" + formulations[f] + "\"");
+      overrides.push_back(a.param + "=" + v);
+      const LoadedProject l = loadProjectForCli(a.project, overrides, jobs.empty());
+      direct::SweepJob job;
+      job.label = a.param + "=" + v;
+      job.problem = l.problem;
+      job.search = direct::searchOptionsFrom(l.project.solver);
+      job.limit = a.limit && f == 0;  // the limit does not depend on the formulation
+      job.limitOptions.intervals = a.intervals;
+      job.limitOptions.timeCap = l.project.solver.searchTimeCap;
+      jobs.push_back(job);
+      jobValue.push_back(v);
+      jobCostates.push_back(l.project.solver.costates == CostateFormulation::Exact ? "exact" : "paper");
+    }
+  }
+  const int threads =
+      a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::mutex printMutex;
+  const auto outcomes = direct::runSweep(jobs, threads, [&](int i, const direct::SweepOutcome& o) {
+    std::lock_guard<std::mutex> lock(printMutex);
+    std::fprintf(stderr, "%s (%s): mp_max %.5g kg, %s, %.2f s\n", jobs[static_cast<size_t>(i)].label.c_str(),
+                 jobCostates[static_cast<size_t>(i)].c_str(), o.mpMax, o.status.c_str(), o.time_s);
+  });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  json points = json::array();
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "value,costates,mp_max,status,solves,time_s"
+      << (a.limit ? ",mp_limit,limit_status,limit_intervals" : "") << "\n";
+  bool allFound = true;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const auto& o = outcomes[i];
+    allFound = allFound && o.found && o.status == "found";
+    json p = {{"value", valueJson(jobValue[i])},
+              {"costates", jobCostates[i]},
+              {"mp_max", o.found ? json(o.mpMax) : json(nullptr)},
+              {"status", o.status},
+              {"solves", o.solves},
+              {"time_s", o.time_s}};
+    csv << '"' << jobValue[i] << "\"," << jobCostates[i] << ',' << (o.found ? std::to_string(o.mpMax) : "")
+        << ',' << o.status << ',' << o.solves << ',' << o.time_s;
+    if (a.limit) {
+      if (o.hasLimit) {
+        p["mp_limit"] = o.limit.intervals > 0 ? json(o.limit.mpLimit) : json(nullptr);
+        p["limit_status"] = o.limit.status;
+        p["limit_intervals"] = o.limit.intervals;
+        csv << ',' << (o.limit.intervals > 0 ? std::to_string(o.limit.mpLimit) : "") << ',' << o.limit.status
+            << ',' << o.limit.intervals;
+      } else {
+        csv << ",,,";
+      }
+    }
+    csv << "\n";
+    points.push_back(p);
+  }
+  if (!a.csv.empty()) {
+    writeFileAtomically(a.csv, csv.str());
+    std::fprintf(stderr, "wrote %s (%zu points)\n", a.csv.c_str(), jobs.size());
+  }
+  if (a.json) {
+    json j = {{"param", a.param}, {"threads", threads}, {"time_s", wall}, {"points", points}};
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("%s", csv.str().c_str());
+    std::printf("# %zu points on %d threads in %.3f s\n", jobs.size(), threads, wall);
+  }
+  return allFound ? 0 : 1;
+}
+
+}  // namespace
+
+int runSweepCommand(const Arguments& args) {
+  SweepArguments a;
+  try {
+    a = parse(args);
+  } catch (const UsageError& error) {
+    if (error.what()[0] == '\0') return 0;
+    std::fprintf(stderr, "payload-cli sweep: %s\n", error.what());
+    return 2;
+  }
+  try {
+    return body(a);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "payload-cli sweep: %s\n", error.what());
+    return 2;
+  }
+}
+
+}  // namespace payload::cli

@@ -1,0 +1,9 @@
+# Direct transcription (Hermite–Simpson) of the maximum-payload problem, solved by IPOPT.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET GLOBAL ipopt)
+target_sources(payload_core PRIVATE
+  DirectLimit.cpp
+  HermiteSimpsonNlp.cpp
+  ParameterSweep.cpp
+)
+target_link_libraries(payload_core PRIVATE PkgConfig::IPOPT)

@@ -1,0 +1,125 @@
+#pragma once
+
+// The maximum-payload problem transcribed by Hermite–Simpson collocation (separated form),
+// as an IPOPT TNLP. Private to core/direct: only .cpp files include it (IpTNLP.hpp is heavy).
+//
+//   maximise mp  over  z_j = [q_j; q̇_j; U_j] at the nodes and midpoints j = 0 … 2N, and mp
+//   subject to, on every interval k (points a = 2k, m = 2k+1, b = 2k+2, width h = tf/N),
+//     x_m − ½ (x_a + x_b) − h/8 (f_a − f_b) = 0              (Hermite interpolation)
+//     x_b − x_a − h/6 (f_a + 4 f_m + f_b) = 0                 (Simpson quadrature)
+//   with x = [q; q̇] and f = [q̇; q̈(q, q̇, U, mp)] (Eq. 3–6);
+//     −K1 ≤ U_j + K2 q̇_j ≤ K1 at every point, i.e. U− ≤ U ≤ U+  (Eq. 11, 24);
+//     x_0 = X(0), x_2N = X(tf) as fixed variables                (Eq. 25).
+// Jacobian exact: ∂q̈/∂(q, q̇, U) from core's forward-mode derivatives, and ∂q̈/∂mp =
+// −D⁻¹ (τ(q, q̇, q̈; mp = 1) − τ(q, q̇, q̈; mp = 0)), exact because the payload is a point
+// mass and RNEA's τ is affine in mp at fixed (q, q̇, q̈). Lagrangian Hessian (exactHessian):
+// per collocation point, the second derivatives of μᵀq̈ (μ the point's combination of the
+// q̇-defect multipliers) over (q, q̇, U) exact from costateTerms (dg_dX, dZlambda_dq;
+// ∂²/∂U² = 0), and its mp row (∂²(μᵀq̈)/∂mp∂(q, q̇, U, mp)) by a central difference in mp of
+// those exact first derivatives; otherwise IPOPT's limited-memory quasi-Newton update.
+
+#include "core/dynamics/ForwardDynamics.hpp"
+#include "core/ocp/OptimalControlProblem.hpp"
+
+#include <IpTNLP.hpp>
+
+#include <Eigen/Core>
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace payload::direct {
+
+class HermiteSimpsonNlp : public Ipopt::TNLP {
+ public:
+  // `guess` holds the start: (2N+1) columns of [q; q̇; U] at t_j = j·h/2, and mpGuess (kg).
+  HermiteSimpsonNlp(const OptimalControlProblem& problem, int intervals, Eigen::MatrixXd guess,
+                    double mpGuess, const std::atomic<bool>* cancel,
+                    std::function<void(int, double)> onIteration, bool exactHessian = true);
+
+  int points() const { return 2 * N_ + 1; }
+  int variables() const { return points() * 3 * n_ + 1; }
+  int constraints() const { return N_ * 4 * n_ + points() * n_; }
+
+  // The solution after finalize_solution: (2N+1) columns of [q; q̇; U], and mp (kg).
+  const Eigen::MatrixXd& solutionPoints() const { return solution_; }
+  double solutionMp() const { return solutionMp_; }
+  double largestDefect() const { return largestDefect_; }
+  Ipopt::SolverReturn status() const { return status_; }
+  int iterations() const { return iterations_; }
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override;
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
+                       Ipopt::Number* g_l, Ipopt::Number* g_u) override;
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z, Ipopt::Number* z_L,
+                          Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda,
+                          Ipopt::Number* lambda) override;
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number& obj_value) override;
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number* grad_f) override;
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Number* g) override;
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m, Ipopt::Index nele_jac,
+                  Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor, Ipopt::Index m,
+              const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele_hess, Ipopt::Index* iRow,
+              Ipopt::Index* jCol, Ipopt::Number* values) override;
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu,
+                             Ipopt::Number d_norm, Ipopt::Number regularization_size, Ipopt::Number alpha_du,
+                             Ipopt::Number alpha_pr, Ipopt::Index ls_trials, const Ipopt::IpoptData* ip_data,
+                             Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
+                         const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
+                         const Ipopt::Number* g, const Ipopt::Number* lambda, Ipopt::Number obj_value,
+                         const Ipopt::IpoptData* ip_data, Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+
+  // Exposed for the tests: the defects g(x) and the Jacobian triplets at x.
+  void evaluate(const double* x);
+  void constraintValues(double* g) const;
+  // Calls emit(row, col, value) for every structural nonzero, in a fixed order.
+  void jacobianEntries(const std::function<void(int, int, double)>& emit) const;
+  // The Lagrangian Hessian's lower triangle (objective linear: constraints only), for the
+  // multipliers `lambda` at x; emit(row, col, value) in a fixed order, duplicates summed.
+  void hessianEntries(const double* x, const double* lambda,
+                      const std::function<void(int, int, double)>& emit);
+
+ private:
+  int mpIndex() const { return points() * 3 * n_; }
+  int var(int point, int block, int i) const { return (point * 3 + block) * n_ + i; }  // block 0 q, 1 q̇, 2 U
+  // ∂(μᵀq̈)/∂[q, q̇, U, mp] at point values (3n + 1), exact.
+  void firstDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& U,
+                        const Eigen::VectorXd& mu, double mp, Eigen::VectorXd& out);
+
+  std::shared_ptr<const RobotModel> model_;
+  OptimalControlProblem problem_;
+  int n_;
+  int N_;
+  double h_;  // s, interval width
+  Eigen::VectorXd K1_, K2_;
+  Eigen::MatrixXd guess_;
+  double mpGuess_;
+  const std::atomic<bool>* cancel_;
+  std::function<void(int, double)> onIteration_;
+
+  DynamicsWorkspace ws_;
+  ForwardDynamicsDerivatives d_;
+  Eigen::VectorXd q_, qd_, U_, tau0_, tau1_;
+  // Per point: q̈ (n), ∂q̈/∂[q, q̇, U] (n × 3n), ∂q̈/∂mp (n).
+  Eigen::MatrixXd qdd_, dqdd_dmp_;
+  std::vector<Eigen::MatrixXd> J_;
+  Eigen::VectorXd x_;  // the point the caches belong to
+  bool haveX_ = false;
+  bool exactHessian_;
+  CostateTerms ct_;
+  Eigen::VectorXd mu_, gPlus_, gMinus_;
+
+  Eigen::MatrixXd solution_;
+  double solutionMp_ = 0.0;
+  double largestDefect_ = 0.0;
+  Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
+  int iterations_ = 0;
+};
+
+}  // namespace payload::direct

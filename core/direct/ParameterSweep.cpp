@@ -1,0 +1,98 @@
+#include "core/direct/ParameterSweep.hpp"
+
+#include "core/io/Project.hpp"
+#include "core/ocp/OcpResult.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace payload::direct {
+
+void parallelFor(int count, int threads, const std::function<void(int)>& job,
+                 const std::atomic<bool>* cancel) {
+  if (count <= 0) return;
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min(threads, count);
+  std::atomic<int> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr first;
+  std::mutex firstMutex;
+  auto worker = [&] {
+    for (;;) {
+      if (failed.load() || (cancel && cancel->load())) return;
+      const int i = next.fetch_add(1);
+      if (i >= count) return;
+      try {
+        job(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(firstMutex);
+        if (!first) first = std::current_exception();
+        failed.store(true);
+      }
+    }
+  };
+  if (threads == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    pool.reserve(static_cast<size_t>(threads));
+    for (int k = 0; k < threads; ++k) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  if (first) std::rethrow_exception(first);
+}
+
+PayloadSearchOptions searchOptionsFrom(const SolverSettings& s) {
+  PayloadSearchOptions options;
+  options.mpMin = s.mpMin;
+  options.step = s.step;
+  options.accuracy = s.payloadAccuracy;
+  options.epsilon = s.epsilon;
+  options.timeCap = s.searchTimeCap;
+  options.solve = solveOptionsFrom(s);
+  return options;
+}
+
+std::vector<SweepOutcome> runSweep(const std::vector<SweepJob>& jobs, int threads,
+                                   const std::function<void(int, const SweepOutcome&)>& done,
+                                   const std::atomic<bool>* cancel) {
+  std::vector<SweepOutcome> out(jobs.size());
+  parallelFor(
+      static_cast<int>(jobs.size()), threads,
+      [&](int i) {
+        const auto start = std::chrono::steady_clock::now();
+        const SweepJob& job = jobs[static_cast<size_t>(i)];
+        PayloadSearchOptions search = job.search;
+        search.solve.cancel = cancel;
+        search.onAccepted = nullptr;
+        search.onTried = nullptr;
+        const PayloadSearchResult r = findMaxPayload(job.problem, search);
+        SweepOutcome& o = out[static_cast<size_t>(i)];
+        o.found = r.found;
+        o.mpMax = r.mpMax;
+        o.status = r.status;
+        o.solves = r.solves;
+        if (job.limit) {
+          LimitOptions lo = job.limitOptions;
+          lo.cancel = cancel;
+          lo.progress = nullptr;
+          const auto final = r.final();
+          if (final) {
+            const WarmStart warm = warmStartFrom(*final);
+            o.limit = findPayloadLimit(job.problem, lo, &warm);
+          } else {
+            o.limit = findPayloadLimit(job.problem, lo);
+          }
+          o.hasLimit = true;
+        }
+        o.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (done) done(i, o);
+      },
+      cancel);
+  return out;
+}
+
+}  // namespace payload::direct
