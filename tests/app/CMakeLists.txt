@@ -26,10 +26,29 @@ set_tests_properties(cli.maxpayload.paper PROPERTIES LABELS "app;paper" PASS_REG
 add_test(NAME cli.solve.bad_key COMMAND payload-cli solve ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --set weights.W3=1)
 set_tests_properties(cli.solve.bad_key PROPERTIES LABELS app WILL_FAIL TRUE)
 add_test(NAME cli.solve.bad_key_message COMMAND payload-cli solve ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --set weights.W3=1)
-set_tests_properties(cli.solve.bad_key_message PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "weights\\.W3: unknown key")
+set_tests_properties(cli.solve.bad_key_message PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "weights\\.W3: unknown key.*exit=2")
 add_test(NAME cli.solve.csv COMMAND payload-cli solve ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --csv ${CMAKE_CURRENT_BINARY_DIR}/paper_mp4.csv --samples 11)
 set_tests_properties(cli.solve.csv PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "wrote .*paper_mp4.csv \\(11 samples\\)")
 
 # Multiple shooting on the paper's case, with the open-loop replay figures in the JSON (issue 5).
 add_test(NAME cli.maxpayload.shooting COMMAND payload-cli maxpayload ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --set solver.method=shooting --json)
 set_tests_properties(cli.maxpayload.shooting PROPERTIES LABELS "app;shooting" PASS_REGULAR_EXPRESSION "\"mp_max\":5\\.5[0-6].*\"replay_terminal_error\"")
+
+# payload-cli limit: the direct maximum payload on the paper's case (docs/reproduction.md: the
+# indirect method with exact costates reaches 6.00 kg; the direct limit is about 6.00 kg).
+add_test(NAME cli.limit.paper COMMAND payload-cli limit ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --json)
+set_tests_properties(cli.limit.paper PROPERTIES LABELS app
+  PASS_REGULAR_EXPRESSION "\"mesh_points\":[0-9]+.*\"mp_limit\":6\\.00[0-9]*,\"status\":\"converged\"")
+# payload-cli sweep: an unknown --param key is bad input (exit 2) and the message names it.
+add_test(NAME cli.sweep.bad_param
+  COMMAND sh -c "\"$<TARGET_FILE:payload-cli>\" sweep \"${PROJECT_SOURCE_DIR}/models/twolink/twolink.json\" --param weights.W3 --values 0,1 2>&1; echo exit=$?")
+set_tests_properties(cli.sweep.bad_param PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "weights\\.W3: unknown key.*exit=2")
+set_tests_properties(cli.sweep.bad_param PROPERTIES FAIL_REGULAR_EXPRESSION "mp_max")
+# A parallel sweep prints the same payloads as a serial one, and Table 3's paper column.
+add_test(NAME cli.sweep.serial_equals_parallel
+  COMMAND sh -c "p=\"${PROJECT_SOURCE_DIR}/models/twolink/twolink.json\"; cli=\"$<TARGET_FILE:payload-cli>\"; \
+a=$(\"$cli\" sweep \"$p\" --param weights.W2 --values 0,0.05 --costates paper,exact --threads 1 --json | grep -o '\"mp_max\":[^,]*'); \
+b=$(\"$cli\" sweep \"$p\" --param weights.W2 --values 0,0.05 --costates paper,exact --threads 2 --json | grep -o '\"mp_max\":[^,]*'); \
+test -n \"$a\" && test \"$a\" = \"$b\" && echo $a")
+set_tests_properties(cli.sweep.serial_equals_parallel PROPERTIES LABELS app
+  PASS_REGULAR_EXPRESSION "\"mp_max\":5\\.5[0-6][0-9]* \"mp_max\":6\\.0[0-9]* \"mp_max\":5\\.9[0-9]* \"mp_max\":6\\.0")
