@@ -107,10 +107,10 @@ std::string limitCsv(const direct::LimitResult& r) {
   std::ostringstream s;
   s.precision(10);
   const int n = static_cast<int>(r.q.rows());
-  s << "t";
-  for (int i = 1; i <= n; ++i) s << ",q" << i;
-  for (int i = 1; i <= n; ++i) s << ",qd" << i;
-  for (int i = 1; i <= n; ++i) s << ",U" << i;
+  s << "t [s]";
+  for (int i = 1; i <= n; ++i) s << ",q" << i << " [rad]";
+  for (int i = 1; i <= n; ++i) s << ",qd" << i << " [rad/s]";
+  for (int i = 1; i <= n; ++i) s << ",u" << i << " [N*m]";
   s << "\n";
   for (int j = 0; j < r.t.size(); ++j) {
     s << r.t(j);
