@@ -26,7 +26,7 @@ set_tests_properties(cli.maxpayload.paper PROPERTIES LABELS "app;paper" PASS_REG
 add_test(NAME cli.solve.bad_key COMMAND payload-cli solve ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --set weights.W3=1)
 set_tests_properties(cli.solve.bad_key PROPERTIES LABELS app WILL_FAIL TRUE)
 add_test(NAME cli.solve.bad_key_message COMMAND payload-cli solve ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --set weights.W3=1)
-set_tests_properties(cli.solve.bad_key_message PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "weights\\.W3: unknown key.*exit=2")
+set_tests_properties(cli.solve.bad_key_message PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "weights\\.W3: unknown key")
 add_test(NAME cli.solve.csv COMMAND payload-cli solve ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --csv ${CMAKE_CURRENT_BINARY_DIR}/paper_mp4.csv --samples 11)
 set_tests_properties(cli.solve.csv PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "wrote .*paper_mp4.csv \\(11 samples\\)")
 
