@@ -17,7 +17,8 @@ void printUsage(std::FILE* out) {
       "\n"
       "Commands:\n",
       out);
-  for (const auto& command : payload::cli::commands()) std::fprintf(out, "  %-12s %s\n", command.name, command.summary);
+  for (const auto& command : payload::cli::commands())
+    std::fprintf(out, "  %-12s %s\n", command.name, command.summary);
   std::fputs(
       "\n"
       "Options:\n"
