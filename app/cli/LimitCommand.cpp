@@ -1,5 +1,7 @@
 #include "app/cli/LimitCommand.hpp"
 
+#include "app/cli/CliProject.hpp"
+
 #include "core/direct/DirectLimit.hpp"
 #include "core/direct/ParameterSweep.hpp"
 #include "core/io/AtomicFile.hpp"
@@ -15,22 +17,6 @@
 #include <stdexcept>
 
 namespace payload::cli {
-
-LoadedProject loadProjectForCli(const std::string& path, const std::vector<std::string>& overrides,
-                                bool notes) {
-  LoadedProject out;
-  out.project = loadProjectFile(path, overrides);
-  UrdfOptions urdf;
-  urdf.tipLink = out.project.tipLink;
-  urdf.payloadOffset = out.project.payloadOffset;
-  urdf.gravity = out.project.gravity;
-  auto model = std::make_shared<const RobotModel>(loadUrdfFile(out.project.urdfPath, urdf));
-  std::vector<std::string> log;
-  out.problem = problemFromProject(out.project, model, &log);
-  if (notes)
-    for (const auto& line : log) std::fprintf(stderr, "note: %s\n", line.c_str());
-  return out;
-}
 
 namespace {
 
@@ -139,7 +125,7 @@ int body(const LimitArguments& a) {
   bool haveWarm = false;
   double mpMax = 0.0;
   if (a.warm) {
-    const PayloadSearchResult search = findMaxPayload(l.problem, direct::searchOptionsFrom(l.project.solver));
+    const PayloadSearchResult search = findMaxPayload(l.problem, payloadSearchOptionsFrom(l.project.solver));
     if (search.final()) {
       warm = direct::warmStartFrom(*search.final());
       haveWarm = true;

@@ -1,5 +1,7 @@
 #include "app/cli/SolveCommands.hpp"
 
+#include "app/cli/CliProject.hpp"
+
 #include "core/bvp/BvpSolution.hpp"
 #include "core/io/AtomicFile.hpp"
 #include "core/io/Project.hpp"
@@ -83,24 +85,9 @@ SolveArguments parse(const Arguments& args, const char* verb) {
   return out;
 }
 
-struct Loaded {
-  Project project;
-  OptimalControlProblem problem;
-};
+using Loaded = LoadedProject;
 
-Loaded load(const SolveArguments& a) {
-  Loaded out;
-  out.project = loadProjectFile(a.project, a.overrides);
-  UrdfOptions urdf;
-  urdf.tipLink = out.project.tipLink;
-  urdf.payloadOffset = out.project.payloadOffset;
-  urdf.gravity = out.project.gravity;
-  auto model = std::make_shared<const RobotModel>(loadUrdfFile(out.project.urdfPath, urdf));
-  std::vector<std::string> log;
-  out.problem = problemFromProject(out.project, model, &log);
-  for (const auto& line : log) std::fprintf(stderr, "note: %s\n", line.c_str());
-  return out;
-}
+Loaded load(const SolveArguments& a) { return loadProjectForCli(a.project, a.overrides); }
 
 json statsJson(const OcpResult& r) {
   return {{"newton_iterations", r.newtonIterations},
@@ -220,13 +207,7 @@ int solveBody(const SolveArguments& a) {
 int maxPayloadBody(const SolveArguments& a) {
   const Loaded l = load(a);
   const SolverSettings& s = l.project.solver;
-  PayloadSearchOptions options;
-  options.mpMin = s.mpMin;
-  options.step = s.step;
-  options.accuracy = s.payloadAccuracy;
-  options.epsilon = s.epsilon;
-  options.timeCap = s.searchTimeCap;
-  options.solve = solveOptionsFrom(s);
+  PayloadSearchOptions options = payloadSearchOptionsFrom(s);
   options.onTried = [](const OcpResult& r, bool accepted) {
     std::fprintf(stderr, "mp = %.5g kg: %s (%d nodes, %d Newton, %.1f ms)\n", r.problem.mp,
                  accepted ? "accepted" : bvp::statusDescription(r.bvp.status), r.bvp.nodes(),

@@ -1,5 +1,7 @@
 #include "app/cli/SweepCommand.hpp"
 
+#include "app/cli/CliProject.hpp"
+
 #include "app/cli/LimitCommand.hpp"
 #include "core/direct/ParameterSweep.hpp"
 #include "core/io/AtomicFile.hpp"
@@ -145,7 +147,7 @@ int body(const SweepArguments& a) {
       direct::SweepJob job;
       job.label = a.param + "=" + v;
       job.problem = l.problem;
-      job.search = direct::searchOptionsFrom(l.project.solver);
+      job.search = payloadSearchOptionsFrom(l.project.solver);
       job.limit = a.limit && f == 0;  // the limit does not depend on the formulation
       job.limitOptions.intervals = a.intervals;
       job.limitOptions.timeCap = l.project.solver.searchTimeCap;

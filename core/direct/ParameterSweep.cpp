@@ -45,17 +45,6 @@ void parallelFor(int count, int threads, const std::function<void(int)>& job,
   if (first) std::rethrow_exception(first);
 }
 
-PayloadSearchOptions searchOptionsFrom(const SolverSettings& s) {
-  PayloadSearchOptions options;
-  options.mpMin = s.mpMin;
-  options.step = s.step;
-  options.accuracy = s.payloadAccuracy;
-  options.epsilon = s.epsilon;
-  options.timeCap = s.searchTimeCap;
-  options.solve = solveOptionsFrom(s);
-  return options;
-}
-
 std::vector<SweepOutcome> runSweep(const std::vector<SweepJob>& jobs, int threads,
                                    const std::function<void(int, const SweepOutcome&)>& done,
                                    const std::atomic<bool>* cancel) {

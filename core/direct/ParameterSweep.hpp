@@ -25,9 +25,6 @@ namespace direct {
 void parallelFor(int count, int threads, const std::function<void(int)>& job,
                  const std::atomic<bool>* cancel = nullptr);
 
-// The payload-search options a project's solver settings give (as payload-cli maxpayload).
-PayloadSearchOptions searchOptionsFrom(const SolverSettings& settings);
-
 struct SweepJob {
   std::string label;  // e.g. "weights.W2=0.05 costates=paper"
   OptimalControlProblem problem;

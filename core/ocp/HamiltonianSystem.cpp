@@ -26,7 +26,8 @@ HamiltonianSystem::HamiltonianSystem(const OptimalControlProblem& problem)
   }
   workspace_ = std::make_unique<DynamicsWorkspace>(*model_);
   terms_ = std::make_unique<CostateTerms>(n_);
-  for (Eigen::VectorXd* v : {&q_, &qd_, &nu1_, &nu2_, &N_, &a_, &U_, &Uplus_, &Uminus_, &Zn_, &dHdU_}) v->resize(n_);
+  for (Eigen::VectorXd* v : {&q_, &qd_, &nu1_, &nu2_, &N_, &a_, &U_, &Uplus_, &Uminus_, &Zn_, &dHdU_})
+    v->resize(n_);
   Z_.resize(n_, n_);
   dU_.resize(n_, 4 * n_);
   dHdU_dy_.resize(n_, 4 * n_);

@@ -1,5 +1,7 @@
 #include "core/ocp/MaxPayloadSearch.hpp"
 
+#include "core/io/Project.hpp"
+
 #include <chrono>
 #include <cstdio>
 
@@ -30,6 +32,17 @@ OcpResult predict(const std::vector<std::shared_ptr<const OcpResult>>& runs, dou
 }
 
 }  // namespace
+
+PayloadSearchOptions payloadSearchOptionsFrom(const SolverSettings& s) {
+  PayloadSearchOptions options;
+  options.mpMin = s.mpMin;
+  options.step = s.step;
+  options.accuracy = s.payloadAccuracy;
+  options.epsilon = s.epsilon;
+  options.timeCap = s.searchTimeCap;
+  options.solve = solveOptionsFrom(s);
+  return options;
+}
 
 PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
                                    const PayloadSearchOptions& options) {

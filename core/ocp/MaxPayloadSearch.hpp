@@ -48,4 +48,7 @@ struct PayloadSearchResult {
 
 PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem, const PayloadSearchOptions& options);
 
+// The search a project's solver settings describe (mp_min, step, e, ε, time caps, solve options).
+PayloadSearchOptions payloadSearchOptionsFrom(const SolverSettings& settings);
+
 }  // namespace payload

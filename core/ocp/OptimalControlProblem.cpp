@@ -1,5 +1,7 @@
 #include "core/ocp/OptimalControlProblem.hpp"
 
+#include "core/model/UrdfLoader.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -84,6 +86,18 @@ OptimalControlProblem problemFromProject(const Project& project, std::shared_ptr
   p.costates = project.solver.costates;
   p.model = std::move(model);
   return p;
+}
+
+LoadedProblem loadProblemFile(const std::string& projectPath, const std::vector<std::string>& overrides) {
+  LoadedProblem out;
+  out.project = loadProjectFile(projectPath, overrides);
+  UrdfOptions urdf;
+  urdf.tipLink = out.project.tipLink;
+  urdf.payloadOffset = out.project.payloadOffset;
+  urdf.gravity = out.project.gravity;
+  auto model = std::make_shared<const RobotModel>(loadUrdfFile(out.project.urdfPath, urdf));
+  out.problem = problemFromProject(out.project, std::move(model), &out.log);
+  return out;
 }
 
 }  // namespace payload

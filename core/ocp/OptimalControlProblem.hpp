@@ -46,4 +46,14 @@ struct OptimalControlProblem {
 OptimalControlProblem problemFromProject(const Project& project, std::shared_ptr<const RobotModel> model,
                                          std::vector<std::string>* log = nullptr);
 
+// A project file with overrides ("KEY=VALUE"), its URDF loaded as the project says, and
+// the problem they describe: what payload-cli and the tests load. Throws ProjectError or
+// ModelError naming the key, file, link or joint.
+struct LoadedProblem {
+  Project project;
+  OptimalControlProblem problem;
+  std::vector<std::string> log;  // notes, e.g. motors taken from URDF limits
+};
+LoadedProblem loadProblemFile(const std::string& projectPath, const std::vector<std::string>& overrides = {});
+
 }  // namespace payload

@@ -14,15 +14,8 @@ namespace {
 
 payload::PayloadSearchResult search(const std::vector<std::string>& overrides) {
   const std::string path = std::string(PAYLOAD_SOURCE_DIR) + "/models/twolink/twolink.json";
-  const payload::Project project = payload::loadProjectFile(path, overrides);
-  const auto problem = payload::testing::loadProblem("models/twolink/twolink.json", overrides);
-  payload::PayloadSearchOptions options;
-  options.mpMin = project.solver.mpMin;
-  options.step = project.solver.step;
-  options.accuracy = project.solver.payloadAccuracy;
-  options.epsilon = project.solver.epsilon;
-  options.solve = payload::solveOptionsFrom(project.solver);
-  return payload::findMaxPayload(problem, options);
+  const payload::LoadedProblem loaded = payload::loadProblemFile(path, overrides);
+  return payload::findMaxPayload(loaded.problem, payload::payloadSearchOptionsFrom(loaded.project.solver));
 }
 
 void expectMaxPayload(const std::vector<std::string>& overrides, double published) {
@@ -50,7 +43,8 @@ TEST(Paper, Table2PayloadsAllSolve) {
   // Table 2's payloads, each from a cold start; their torques rise with the payload.
   double previousPeak = 0.0;
   for (double mp : {0.1, 2.0, 4.0, 5.0, 5.3, 5.53}) {
-    const auto problem = payload::testing::loadProblem("models/twolink/twolink.json", {"payload.mp=" + std::to_string(mp)});
+    const auto problem =
+        payload::testing::loadProblem("models/twolink/twolink.json", {"payload.mp=" + std::to_string(mp)});
     const payload::OcpResult r = payload::solveOcp(problem, payload::OcpSolveOptions{});
     ASSERT_TRUE(r.converged()) << "mp = " << mp << ": " << r.bvp.message;
     EXPECT_LE(r.terminalError, 1e-3);

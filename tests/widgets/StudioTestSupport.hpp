@@ -23,13 +23,7 @@ inline std::string sourcePath(const std::string& relative) {
 
 // The paper's case as payload-cli loads it: project file → URDF → problem.
 inline OptimalControlProblem paperProblem(const std::vector<std::string>& overrides = {}) {
-  const Project project = loadProjectFile(sourcePath("models/twolink/twolink.json"), overrides);
-  UrdfOptions o;
-  o.tipLink = project.tipLink;
-  o.payloadOffset = project.payloadOffset;
-  o.gravity = project.gravity;
-  auto model = std::make_shared<const RobotModel>(loadUrdfFile(project.urdfPath, o));
-  return problemFromProject(project, model);
+  return loadProblemFile(sourcePath("models/twolink/twolink.json"), overrides).problem;
 }
 
 inline OcpSolveOptions paperOptions() {

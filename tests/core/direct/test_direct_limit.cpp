@@ -134,7 +134,7 @@ TEST(DirectLimit, BoundsEveryIndirectMaximumPayload) {
       job.label = std::string(w2) + " " + f;
       job.problem = testing::loadProblem(
           kPaper, {std::string("weights.W2=") + w2, std::string("solver.costates=\"") + f + "\""});
-      job.search = direct::searchOptionsFrom(project.solver);
+      job.search = payloadSearchOptionsFrom(project.solver);
       jobs.push_back(job);
     }
   }
@@ -201,7 +201,7 @@ TEST(ParameterSweep, ParallelEqualsSerialExactly) {
     const Project project = loadProjectFile(std::string(PAYLOAD_SOURCE_DIR) + "/" + kPaper, overrides);
     direct::SweepJob job;
     job.problem = testing::loadProblem(kPaper, overrides);
-    job.search = direct::searchOptionsFrom(project.solver);
+    job.search = payloadSearchOptionsFrom(project.solver);
     jobs.push_back(job);
   }
   jobs[2].limit = true;
