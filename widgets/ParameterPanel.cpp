@@ -146,8 +146,8 @@ void ParameterPanel::setProject(const Project& project, const RobotModel& model)
   auto* solver = new QGroupBox(tr("Solver"));
   auto* sf = new QFormLayout(solver);
   formulation_ = new QComboBox;
-  formulation_->addItem(tr("paper (Eq. 13–14 as printed)"), QStringLiteral("paper"));
-  formulation_->addItem(tr("exact (full ∂H/∂X)"), QStringLiteral("exact"));
+  formulation_->addItem(tr("paper (Eq. 20, ∂H/∂X at fixed U)"), QStringLiteral("paper"));
+  formulation_->addItem(tr("exact (with the active bound's ∂U±/∂X)"), QStringLiteral("exact"));
   formulation_->setCurrentIndex(project.solver.costates == CostateFormulation::Exact ? 1 : 0);
   connect(formulation_, &QComboBox::currentIndexChanged, this, [this] { emit changed(false); });
   sf->addRow(tr("Costates"), formulation_);
