@@ -269,9 +269,6 @@ void MainWindow::requestSolve(bool debounce, bool cold) {
     showError(tr("Settings refused: %1").arg(why));
     return;
   }
-  if (project_.solver.method == SolverMethod::Shooting) {
-    showError(tr("The shooting method is not available in this build; solving by collocation."));
-  }
   ResultPtr warm = cold ? nullptr : shown_;
   controller_->requestSolve(*problem, warm, solveOptionsFrom(project_.solver), debounce);
   if (shown_)

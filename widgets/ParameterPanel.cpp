@@ -7,7 +7,6 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QPushButton>
-#include <QStandardItemModel>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -153,10 +152,11 @@ void ParameterPanel::setProject(const Project& project, const RobotModel& model)
   sf->addRow(tr("Costates"), formulation_);
   method_ = new QComboBox;
   method_->addItem(tr("collocation"), QStringLiteral("collocation"));
-  method_->addItem(tr("shooting (not in core yet)"), QStringLiteral("shooting"));
-  // Core's solveOcp has no method switch yet: offer shooting only once it has.
-  if (auto* m = qobject_cast<QStandardItemModel*>(method_->model())) m->item(1)->setEnabled(false);
-  method_->setToolTip(tr("The BVP method; multiple shooting is offered once core implements it"));
+  method_->addItem(tr("multiple shooting (CVODES)"), QStringLiteral("shooting"));
+  method_->setCurrentIndex(project.solver.method == SolverMethod::Shooting ? 1 : 0);
+  method_->setToolTip(
+      tr("The BVP method: collocation (fast, the default) or multiple shooting "
+         "(slower, more accurate at the same tolerance; a cross-check)"));
   connect(method_, &QComboBox::currentIndexChanged, this, [this] { emit changed(false); });
   sf->addRow(tr("Method"), method_);
   v->addWidget(solver);

@@ -12,6 +12,7 @@
 
 #include <qwt_plot_curve.h>
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QSlider>
@@ -140,6 +141,27 @@ class StudioWindowTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(window.currentResult() != before && window.currentResult()->problem.mp == 3.0,
                              20000);
     QVERIFY(window.currentResult()->converged());
+  }
+
+  void shootingMethodSolvesLikeCore() {
+    // Choosing multiple shooting re-solves by shooting; the solution on screen agrees with
+    // core's own shooting solve of the same project to 1e-3 rad.
+    app::MainWindow window;
+    window.setLiveMaxPayload(false);
+    QVERIFY(test::waitForSolution(window));
+    const widgets::ResultPtr collocation = window.currentResult();
+    window.panel()->method()->setCurrentIndex(window.panel()->method()->findData(QStringLiteral("shooting")));
+    QTRY_VERIFY_WITH_TIMEOUT(window.currentResult() != collocation, 30000);
+    const widgets::ResultPtr shot = window.currentResult();
+    QVERIFY(shot->converged());
+    QCOMPARE(shot->problem.mp, collocation->problem.mp);
+    OcpSolveOptions options = test::paperOptions();
+    options.method = SolverMethod::Shooting;
+    const OcpResult expected = solveOcp(test::paperProblem(), options);
+    QVERIFY(expected.converged());
+    const Trajectory a = sampleTrajectory(*shot, 101), b = sampleTrajectory(expected, 101);
+    QVERIFY2((a.q - b.q).cwiseAbs().maxCoeff() < 1e-3, "shooting trajectories differ");
+    QVERIFY(window.statusText().startsWith(QStringLiteral("Converged")));
   }
 
   void failedSolveKeepsLastGoodSolutionStale() {
