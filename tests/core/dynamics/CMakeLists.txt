@@ -14,7 +14,10 @@ payload_add_gtest(core_dynamics_kdl_tests core
 target_include_directories(core_dynamics_kdl_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(core_dynamics_kdl_tests PRIVATE ${orocos_kdl_LIBRARIES})
 
-# Counts heap allocations in the hot path (replaces the global operator new).
-payload_add_gtest(core_dynamics_alloc_tests core
-  test_no_allocation.cpp
-)
+# Counts heap allocations in the hot path (replaces the global allocation functions, which
+# the sanitizers' runtimes replace too: not built in sanitizer builds).
+if(NOT PAYLOAD_SANITIZE)
+  payload_add_gtest(core_dynamics_alloc_tests core
+    test_no_allocation.cpp
+  )
+endif()
