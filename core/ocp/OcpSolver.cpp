@@ -309,12 +309,30 @@ OcpResult solveOcp(const OptimalControlProblem& problem, const OcpSolveOptions& 
     coldGuess(loose, options.initialNodes, t, y);
     start = attempts.solve(loose, t, y, "continuation", 0, 0.0);
   }
-  if (!start.converged()) return attempts.finish(last, 0);
   int steps = 0;
-  OcpResult end = attempts.continuation(
-      std::move(start), [&](double theta) { return blendProblems(loose, problem, theta); }, steps);
-  end.start = "continuation";
-  return attempts.finish(std::move(end), steps);
+  if (start.converged()) {
+    OcpResult end = attempts.continuation(
+        std::move(start), [&](double theta) { return blendProblems(loose, problem, theta); }, steps);
+    end.start = "continuation";
+    if (end.converged() || attempts.outOfTime() || problem.mp == 0.0)
+      return attempts.finish(std::move(end), steps);
+    last = std::move(end);
+  }
+  // Last: carry the payload from zero (where the torques are smallest) to the target.
+  if (problem.mp > 0.0 && !attempts.outOfTime()) {
+    OptimalControlProblem empty = problem;
+    empty.mp = 0.0;
+    coldGuess(empty, options.initialNodes, t, y);
+    OcpResult light = attempts.solve(empty, t, y, "continuation", 0, 0.0);
+    if (light.converged()) {
+      steps = 0;
+      OcpResult end = attempts.continuation(
+          std::move(light), [&](double theta) { return blendProblems(empty, problem, theta); }, steps);
+      end.start = "continuation";
+      return attempts.finish(std::move(end), steps);
+    }
+  }
+  return attempts.finish(last, steps);
 }
 
 OcpResult solveFrom(const OcpResult& from, const OptimalControlProblem& target,

@@ -3,8 +3,9 @@
 // Solving one optimal-control problem, never from a user-supplied guess:
 //  1. warm: from a previous solution (any problem of the same arm), when one is given;
 //  2. cold: from the smooth path between the endpoints with zero costates;
-//  3. continuation: with the motor limits loosened until inactive (τs ×100, ωm ×180),
-//     then tightened geometrically to the real motors, each step warm-started.
+//  3. continuation: with the motor limits loosened until inactive (τs ×100, ωm ×180; and
+//     gravity off if that is not enough), then tightened geometrically to the real motors,
+//     each step warm-started; failing that, the payload carried up from zero.
 // The first that converges is returned; when all fail, the last attempt's result.
 
 #include "core/ocp/OcpResult.hpp"

@@ -140,3 +140,25 @@ TEST(HamiltonianSystem, HamiltonianIsConstantOnExactExtremals) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(OcpSolver, FeasibleTaskSolvesWhereTheColdStartFails) {
+  // The paper's task in 1.5 s at 4 kg: the cold start and the loosened-limit continuation do
+  // not converge here, but the task is feasible (the direct method's limit at tf = 1.5 s is
+  // about 10 kg, and the payload search reaches 7 kg), so solveOcp must find it — by
+  // carrying the payload up from zero.
+  const auto problem = payload::testing::loadProblem("models/twolink/twolink.json", {"task.tf=1.5", "payload.mp=4"});
+  const payload::OcpResult r = payload::solveOcp(problem, payload::OcpSolveOptions{});
+  ASSERT_TRUE(r.converged()) << r.bvp.message;
+  EXPECT_EQ(r.start, "continuation");
+  EXPECT_DOUBLE_EQ(r.problem.mp, 4.0);
+  EXPECT_DOUBLE_EQ(r.problem.torqueScale, 1.0);
+  EXPECT_DOUBLE_EQ(r.problem.gravityScale, 1.0);
+  const payload::Trajectory tr = payload::sampleTrajectory(r, 201);
+  EXPECT_LE((tr.U - tr.Uplus).maxCoeff(), 1e-9);
+  EXPECT_GE((tr.U - tr.Uminus).minCoeff(), -1e-9);
+  EXPECT_LT((tr.q.col(200) - problem.qf).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+}  // namespace
