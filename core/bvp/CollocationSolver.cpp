@@ -3,6 +3,7 @@
 #include "core/bvp/BvpProblem.hpp"
 #include "core/bvp/CollocationSystem.hpp"
 #include "core/bvp/MeshRefinement.hpp"
+#include "core/bvp/SolveLimits.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -72,19 +73,11 @@ class Solver {
 };
 
 bool Solver::shouldStop() {
-  if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) {
-    stopReason_ = BvpStatus::Cancelled;
-    return true;
-  }
-  if (std::chrono::duration<double>(Clock::now() - start_).count() > options_.maxTime_s) {
-    stopReason_ = BvpStatus::TimeCap;
-    return true;
-  }
-  if (stats_.newtonIterations >= options_.maxNewtonIterations) {
-    stopReason_ = BvpStatus::IterationCap;
-    return true;
-  }
-  return false;
+  const BvpStatus limit = checkLimits(options_.cancel, start_, options_.maxTime_s, stats_.newtonIterations,
+                                      options_.maxNewtonIterations);
+  if (limit == BvpStatus::Converged) return false;
+  stopReason_ = limit;
+  return true;
 }
 
 void Solver::report(int meshIteration, double correction, const Eigen::VectorXd& t,

@@ -1,6 +1,7 @@
 #include "core/bvp/ShootingSolver.hpp"
 
 #include "core/bvp/BvpProblem.hpp"
+#include "core/bvp/SolveLimits.hpp"
 
 #include <Eigen/LU>
 
@@ -110,19 +111,11 @@ class Shooter {
 };
 
 bool Shooter::shouldStop() {
-  if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) {
-    stopReason_ = BvpStatus::Cancelled;
-    return true;
-  }
-  if (std::chrono::duration<double>(Clock::now() - start_).count() > options_.maxTime_s) {
-    stopReason_ = BvpStatus::TimeCap;
-    return true;
-  }
-  if (stats_.newtonIterations >= options_.maxNewtonIterations) {
-    stopReason_ = BvpStatus::IterationCap;
-    return true;
-  }
-  return false;
+  const BvpStatus limit = checkLimits(options_.cancel, start_, options_.maxTime_s, stats_.newtonIterations,
+                                      options_.maxNewtonIterations);
+  if (limit == BvpStatus::Converged) return false;
+  stopReason_ = limit;
+  return true;
 }
 
 Shooter::Outcome Shooter::fromSegment(SegmentOutcome outcome, int segment) {
