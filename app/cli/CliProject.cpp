@@ -12,4 +12,15 @@ LoadedProject loadProjectForCli(const std::string& path, const std::vector<std::
   return {std::move(loaded.project), std::move(loaded.problem)};
 }
 
+int wholeNumber(const std::string& flag, const std::string& text, int lo, int hi) {
+  try {
+    size_t used = 0;
+    const int v = std::stoi(text, &used);
+    if (used == text.size() && v >= lo && v <= hi) return v;
+  } catch (const std::exception&) {
+  }
+  throw UsageError(flag + " needs a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                   ", got '" + text + "'");
+}
+
 }  // namespace payload::cli

@@ -5,6 +5,7 @@
 #include "core/io/Project.hpp"
 #include "core/ocp/OptimalControlProblem.hpp"
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,5 +19,14 @@ struct LoadedProject {
 };
 LoadedProject loadProjectForCli(const std::string& path, const std::vector<std::string>& overrides,
                                 bool notes = true);
+
+// A wrong command line: the verb prints the message (none for --help) and exits 2 (0 for --help).
+class UsageError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// FLAG's value as a whole number in [lo, hi]; UsageError naming the flag otherwise.
+int wholeNumber(const std::string& flag, const std::string& text, int lo, int hi);
 
 }  // namespace payload::cli

@@ -22,11 +22,6 @@ namespace {
 
 using nlohmann::json;
 
-class UsageError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
-
 struct LimitArguments {
   std::string project;
   std::vector<std::string> overrides;
@@ -35,17 +30,6 @@ struct LimitArguments {
   bool warm = true;
   bool json = false;
 };
-
-int wholeNumber(const std::string& flag, const std::string& text, int lo, int hi) {
-  try {
-    size_t used = 0;
-    const int v = std::stoi(text, &used);
-    if (used == text.size() && v >= lo && v <= hi) return v;
-  } catch (const std::exception&) {
-  }
-  throw UsageError(flag + " needs a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
-                   ", got '" + text + "'");
-}
 
 LimitArguments parse(const Arguments& args) {
   LimitArguments out;

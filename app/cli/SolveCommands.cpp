@@ -32,11 +32,6 @@ struct SolveArguments {
   bool json = false;
 };
 
-class UsageError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
-
 SolveArguments parse(const Arguments& args, const char* verb) {
   SolveArguments out;
   for (size_t k = 0; k < args.size(); ++k) {
@@ -53,17 +48,9 @@ SolveArguments parse(const Arguments& args, const char* verb) {
       out.csv = value("--csv");
     else if (a == "--json")
       out.json = true;
-    else if (a == "--samples") {
-      const std::string text = value("--samples");
-      try {
-        size_t used = 0;
-        out.samples = std::stoi(text, &used);
-        if (used != text.size() || out.samples < 2 || out.samples > 1000000)
-          throw std::invalid_argument(text);
-      } catch (const std::exception&) {
-        throw UsageError("--samples needs a whole number from 2 to 1000000, got '" + text + "'");
-      }
-    } else if (a == "-h" || a == "--help") {
+    else if (a == "--samples")
+      out.samples = wholeNumber("--samples", value("--samples"), 2, 1000000);
+    else if (a == "-h" || a == "--help") {
       std::printf(
           "Usage: payload-cli %s PROJECT [--set KEY=VALUE]... [--csv FILE] [--samples N] [--json]\n"
           "  --set KEY=VALUE  override a project key by its dotted path, VALUE in JSON\n"

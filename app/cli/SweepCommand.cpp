@@ -21,11 +21,6 @@ namespace {
 
 using nlohmann::json;
 
-class UsageError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
-
 struct SweepArguments {
   std::string project;
   std::vector<std::string> overrides;
@@ -58,17 +53,6 @@ std::vector<std::string> splitList(const std::string& text, const char* flag) {
   for (const auto& v : out)
     if (v.empty()) throw UsageError(std::string(flag) + ": empty entry in '" + text + "'");
   return out;
-}
-
-int wholeNumber(const std::string& flag, const std::string& text, int lo, int hi) {
-  try {
-    size_t used = 0;
-    const int v = std::stoi(text, &used);
-    if (used == text.size() && v >= lo && v <= hi) return v;
-  } catch (const std::exception&) {
-  }
-  throw UsageError(flag + " needs a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
-                   ", got '" + text + "'");
 }
 
 SweepArguments parse(const Arguments& args) {
