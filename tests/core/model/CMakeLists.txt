@@ -1,5 +1,6 @@
 payload_add_gtest(core_model_tests core
   test_planar_two_link.cpp
+  test_planar_ik.cpp
 )
 payload_add_gtest(core_urdf_tests core
   test_urdf_loader.cpp
