@@ -3,8 +3,10 @@
 #include "app/cli/CliProject.hpp"
 
 #include "core/direct/DirectLimit.hpp"
+#include "core/direct/LimitTrajectory.hpp"
 #include "core/direct/ParameterSweep.hpp"
 #include "core/io/AtomicFile.hpp"
+#include "core/io/TrajectoryCsv.hpp"
 #include "core/model/UrdfLoader.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "core/ocp/OcpResult.hpp"
@@ -25,7 +27,9 @@ using nlohmann::json;
 struct LimitArguments {
   std::string project;
   std::vector<std::string> overrides;
-  std::string csv;
+  std::string csv;        // the trajectory CSV of `solve --csv`, uniform grid
+  std::string pointsCsv;  // t, q, qd, U at the collocation points
+  int samples = 201;
   int intervals = 20;
   bool warm = true;
   bool json = false;
@@ -45,6 +49,10 @@ LimitArguments parse(const Arguments& args) {
       out.overrides.push_back(a.substr(6));
     else if (a == "--csv")
       out.csv = value("--csv");
+    else if (a == "--points-csv")
+      out.pointsCsv = value("--points-csv");
+    else if (a == "--samples")
+      out.samples = wholeNumber("--samples", value("--samples"), 2, 1000000);
     else if (a == "--json")
       out.json = true;
     else if (a == "--no-warm")
@@ -53,13 +61,15 @@ LimitArguments parse(const Arguments& args) {
       out.intervals = wholeNumber("--intervals", value("--intervals"), 2, 5000);
     else if (a == "-h" || a == "--help") {
       std::printf(
-          "Usage: payload-cli limit PROJECT [--set KEY=VALUE]... [--intervals N] [--no-warm] [--csv FILE] "
-          "[--json]\n"
+          "Usage: payload-cli limit PROJECT [--set KEY=VALUE]... [--intervals N] [--no-warm] [--csv FILE]\n"
+          "                         [--samples N] [--points-csv FILE] [--json]\n"
           "  the arm's true maximum payload for the task by direct transcription (Hermite-Simpson, IPOPT),\n"
           "  mesh doubled from N intervals (default 20) until mp_limit moves by less than 1e-3 kg\n"
           "  --set KEY=VALUE  override a project key (as for solve)\n"
           "  --no-warm        start from an inverse-dynamics guess, not the indirect solution\n"
-          "  --csv FILE       write t, q, qd, U at the collocation points of the finest mesh\n"
+          "  --csv FILE       the trajectory at mp_limit in the CSV format of solve --csv (t, q, qd, u,\n"
+          "                   Uplus, Uminus, lambda, x y z) on N uniform samples (--samples, default 201)\n"
+          "  --points-csv FILE  t, q, qd, U at the collocation points of the finest mesh\n"
           "  --json           one JSON object on stdout\n");
       throw UsageError("");
     } else if (!a.empty() && a[0] == '-')
@@ -119,9 +129,14 @@ int body(const LimitArguments& a) {
   }
   const direct::LimitResult r = direct::findPayloadLimit(l.problem, options, haveWarm ? &warm : nullptr);
   std::fprintf(stderr, "%s%s\n", lastMesh ? "\n" : "", r.message.c_str());
+  if (!a.pointsCsv.empty() && r.intervals > 0) {
+    writeFileAtomically(a.pointsCsv, limitCsv(r));
+    std::fprintf(stderr, "wrote %s (%d points)\n", a.pointsCsv.c_str(), r.meshPoints);
+  }
   if (!a.csv.empty() && r.intervals > 0) {
-    writeFileAtomically(a.csv, limitCsv(r));
-    std::fprintf(stderr, "wrote %s (%d points)\n", a.csv.c_str(), r.meshPoints);
+    const Trajectory tr = direct::sampleLimitTrajectory(l.problem, r, a.samples);
+    writeFileAtomically(a.csv, trajectoryCsv(tr, l.problem.model.get()));
+    std::fprintf(stderr, "wrote %s (%d samples)\n", a.csv.c_str(), a.samples);
   }
   if (a.json) {
     json meshes = json::array();

@@ -4,6 +4,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET GLOBAL ipopt)
 target_sources(payload_core PRIVATE
   DirectLimit.cpp
   HermiteSimpsonNlp.cpp
+  LimitTrajectory.cpp
   ParameterSweep.cpp
 )
 target_link_libraries(payload_core PRIVATE PkgConfig::IPOPT)

@@ -178,6 +178,7 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
     result.q = z.topRows(n);
     result.qd = z.middleRows(n, n);
     result.U = z.bottomRows(n);
+    result.lambda = -nlp->simpsonMultipliers();
     current = WarmStart{result.t, result.q, result.qd, result.U, mesh.mp};
     if (!std::isnan(previous) && std::abs(mesh.mp - previous) < options.refineTol) {
       result.ok = true;

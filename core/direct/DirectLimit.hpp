@@ -82,6 +82,10 @@ struct LimitResult {
   Eigen::MatrixXd q;   // n × (2N+1), rad
   Eigen::MatrixXd qd;  // rad/s
   Eigen::MatrixXd U;   // N·m
+  // Costate estimate of the direct problem (cost −mp) at the interval midpoints
+  // t_k + h/2, k = 0 … N−1: λ = [λ1; λ2] = −ν, ν IPOPT's multipliers of the Simpson defects
+  // (2n × N; kg per rad and kg per rad/s). NaN when IPOPT gave none.
+  Eigen::MatrixXd lambda;
 };
 
 // The direct maximum payload for `problem` (its mp, weights and formulation are ignored).

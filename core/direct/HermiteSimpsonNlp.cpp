@@ -333,13 +333,17 @@ bool HermiteSimpsonNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index
 
 void HermiteSimpsonNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index, const Ipopt::Number* x,
                                           const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index m,
-                                          const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number,
+                                          const Ipopt::Number*, const Ipopt::Number* lambda, Ipopt::Number,
                                           const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
   status_ = status;
   solution_.resize(3 * n_, points());
   for (int j = 0; j < points(); ++j)
     for (int r = 0; r < 3 * n_; ++r) solution_(r, j) = x[j * 3 * n_ + r];
   solutionMp_ = x[mpIndex()];
+  simpsonMultipliers_ = Eigen::MatrixXd::Constant(2 * n_, N_, NAN);
+  if (lambda)
+    for (int k = 0; k < N_; ++k)  // rows 2n … 4n of interval k: Simpson q, then q̇
+      for (int r = 0; r < 2 * n_; ++r) simpsonMultipliers_(r, k) = lambda[k * 4 * n_ + 2 * n_ + r];
   largestDefect_ = 0.0;
   try {
     evaluate(x);

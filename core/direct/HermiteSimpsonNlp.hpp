@@ -47,6 +47,10 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
   const Eigen::MatrixXd& solutionPoints() const { return solution_; }
   double solutionMp() const { return solutionMp_; }
   double largestDefect() const { return largestDefect_; }
+  // IPOPT's multipliers ν of the Simpson defects (Lagrangian −mp + νᵀg), 2n × N: rows [q; q̇]
+  // of interval k. The costate estimate of the direct problem at t_k + h/2 is λ = −ν
+  // (LimitTrajectory.hpp).
+  const Eigen::MatrixXd& simpsonMultipliers() const { return simpsonMultipliers_; }
   Ipopt::SolverReturn status() const { return status_; }
   int iterations() const { return iterations_; }
 
@@ -116,6 +120,7 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
   Eigen::VectorXd mu_, gPlus_, gMinus_;
 
   Eigen::MatrixXd solution_;
+  Eigen::MatrixXd simpsonMultipliers_;
   double solutionMp_ = 0.0;
   double largestDefect_ = 0.0;
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;

@@ -64,6 +64,7 @@ std::vector<SweepOutcome> runSweep(const std::vector<SweepJob>& jobs, int thread
         o.mpMax = r.mpMax;
         o.status = r.status;
         o.solves = r.solves;
+        o.final = r.final();
         if (job.limit) {
           LimitOptions lo = job.limitOptions;
           lo.cancel = cancel;

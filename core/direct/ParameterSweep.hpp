@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,7 @@ struct SweepOutcome {
   double time_s = 0.0;  // s, this point's wall time
   bool hasLimit = false;
   LimitResult limit;
+  std::shared_ptr<const OcpResult> final;  // the search's solution at mp_max (null if none)
 };
 
 // Every job, in order; threads as parallelFor. `done` (optional) is called after each point

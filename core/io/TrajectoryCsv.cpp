@@ -17,14 +17,16 @@ void appendNumber(std::string& out, double value) {
 }  // namespace
 
 std::string trajectoryCsv(const OcpResult& result, int samples) {
-  const int n = result.dof();
-  const Trajectory tr = sampleTrajectory(result, samples);
+  return trajectoryCsv(sampleTrajectory(result, samples), result.problem.model.get());
+}
+
+std::string trajectoryCsv(const Trajectory& tr, const RobotModel* model) {
+  const int n = static_cast<int>(tr.q.rows());
   std::string out;
   // Units: revolute joints in rad, rad/s, N·m; prismatic in m, m/s, N.
   std::vector<bool> prismatic(static_cast<size_t>(n), false);
-  for (int i = 0; i < n && result.problem.model; ++i) {
-    prismatic[static_cast<size_t>(i)] =
-        result.problem.model->joints[static_cast<size_t>(i)].type == JointType::Prismatic;
+  for (int i = 0; i < n && model && i < static_cast<int>(model->joints.size()); ++i) {
+    prismatic[static_cast<size_t>(i)] = model->joints[static_cast<size_t>(i)].type == JointType::Prismatic;
   }
   auto unit = [&](int i, const char* revolute, const char* linear) {
     return prismatic[static_cast<size_t>(i)] ? linear : revolute;

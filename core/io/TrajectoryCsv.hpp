@@ -9,7 +9,12 @@
 namespace payload {
 
 struct OcpResult;
+struct RobotModel;
+struct Trajectory;
 
 std::string trajectoryCsv(const OcpResult& result, int samples = 201);
+// The same format from samples already taken (e.g. the direct limit's trajectory); `model`
+// gives the units (prismatic joints in m, m/s, N), may be null (all revolute).
+std::string trajectoryCsv(const Trajectory& samples, const RobotModel* model);
 
 }  // namespace payload

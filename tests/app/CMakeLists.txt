@@ -52,3 +52,12 @@ b=$(\"$cli\" sweep \"$p\" --param weights.W2 --values 0,0.05 --costates paper,ex
 test -n \"$a\" && test \"$a\" = \"$b\" && echo $a")
 set_tests_properties(cli.sweep.serial_equals_parallel PROPERTIES LABELS app
   PASS_REGULAR_EXPRESSION "\"mp_max\":5\\.5[0-6][0-9]* \"mp_max\":6\\.0[0-9]* \"mp_max\":5\\.9[0-9]* \"mp_max\":6\\.0")
+# payload-cli limit --csv: the trajectory at mp_limit in solve's CSV format (header, q0/qf rows,
+# torques within [Uminus, Uplus], payload at the tip, the dynamics at mp_limit).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME cli.limit.csv
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_limit_csv.py $<TARGET_FILE:payload-cli>
+            ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json ${CMAKE_CURRENT_BINARY_DIR}/limit_csv)
+  set_tests_properties(cli.limit.csv PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "limit csv ok")
+endif()
