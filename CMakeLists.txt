@@ -18,7 +18,19 @@ option(PAYLOAD_BUILD_GUI "Build the Qt 6 + Qwt application and widgets" ON)
 option(PAYLOAD_BUILD_TESTS "Build the test suite" ON)
 option(PAYLOAD_BUILD_BENCH "Build the benchmarks in tests/bench" ON)
 
+option(PAYLOAD_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; scripts/fuzz.sh)" OFF)
+
 include(PayloadCompiler)
+
+if(PAYLOAD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PAYLOAD_FUZZ needs clang (CXX=clang++): libFuzzer is part of clang")
+  endif()
+  # Everything instrumented for coverage and sanitizers; the fuzz executables add the libFuzzer main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 enable_testing()
 
@@ -29,4 +41,7 @@ endif()
 add_subdirectory(app)
 if(PAYLOAD_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(PAYLOAD_BUILD_TESTS OR PAYLOAD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev liblapack-dev libsundials-dev liburdfdom-dev libassimp-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev liborocos-kdl-dev coinor-libipopt-dev
   xvfb xauth
+  clang libclang-rt-14-dev
 )
 
 as_root() {

@@ -1,5 +1,7 @@
 #include "core/io/Project.hpp"
 
+#include "core/io/InputLimits.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -115,8 +117,10 @@ void applyOverride(json& document, const std::string& assignment, const std::str
     if (last) {
       if (node->is_object() && !value.is_object())
         fail(source, key, "is a group of keys, not a value (--set)");
-      if (motorName || key == "motors") {
-        json merged = node->is_object() ? *node : json::object();
+      if (node->is_object()) {
+        // A group takes the given keys over its own (unknown ones refused); replacing it
+        // whole would drop keys that every later step reads.
+        json merged = *node;
         merge(merged, value, key, source);
         *node = merged;
       } else {
@@ -344,6 +348,11 @@ Eigen::MatrixXd WeightSpec::matrix(int n, const std::string& key) const {
 
 Project loadProjectString(const std::string& text, const std::string& baseDirectory,
                           const std::vector<std::string>& overrides, const std::string& sourceName) {
+  if (text.size() > kMaxProjectBytes) {
+    fail(sourceName, "",
+         "the project text is " + std::to_string(text.size()) + " bytes, over the " +
+             byteCapText(kMaxProjectBytes) + " cap");
+  }
   json user = json::parse(text, nullptr, false);
   if (user.is_discarded()) {
     // Parse again with exceptions for the position of the error.
@@ -362,11 +371,9 @@ Project loadProjectString(const std::string& text, const std::string& baseDirect
 }
 
 Project loadProjectFile(const std::string& path, const std::vector<std::string>& overrides) {
-  constexpr std::uintmax_t kMaxBytes = 50u * 1024u * 1024u;
-  std::error_code error;
-  const auto size = std::filesystem::file_size(path, error);
-  if (error) throw ProjectError(path + ": cannot read the project file (" + error.message() + ")");
-  if (size > kMaxBytes) throw ProjectError(path + ": the project file is over the 50 MB cap");
+  // Refused before it is read: the size first (docs/reliability.md, Limits).
+  if (const std::string problem = fileSizeProblem(path, kMaxProjectBytes, "project file"); !problem.empty())
+    throw ProjectError(problem);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ProjectError(path + ": cannot open the project file");
   std::stringstream buffer;

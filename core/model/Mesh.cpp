@@ -6,8 +6,11 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <numbers>
 
@@ -161,24 +164,50 @@ std::string resolveMeshPath(const std::string& reference, const std::string& urd
   return isFile(path) ? path.string() : std::string();
 }
 
-TriangleMesh readMeshFile(const std::string& path, const Eigen::Vector3d& scale, std::string* error,
-                          std::size_t vertexCap) {
+namespace {
+
+constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_PreTransformVertices | aiProcess_SortByPType;
+
+void setError(std::string* error, const std::string& text) {
+  if (error) *error = text;
+}
+
+// Lower-case extension without the dot; "" if the format is not one of STL, OBJ, DAE (only
+// these three importers of Assimp are ever run on a file).
+std::string meshFormat(std::string extension) {
+  if (!extension.empty() && extension.front() == '.') extension.erase(0, 1);
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == "stl" || extension == "obj" || extension == "dae" ? extension : std::string();
+}
+
+// A binary STL is 80 header bytes, a uint32 triangle count and 50 bytes per triangle; when the
+// size fits that layout, its 3·count vertices are known before parsing. 0 otherwise.
+std::uint64_t binaryStlVertices(std::uint64_t size, const unsigned char* countBytes) {
+  if (size < 84) return 0;
+  const std::uint64_t triangles = std::uint64_t(countBytes[0]) | std::uint64_t(countBytes[1]) << 8 |
+                                  std::uint64_t(countBytes[2]) << 16 | std::uint64_t(countBytes[3]) << 24;
+  return size == 84 + 50 * triangles ? 3 * triangles : 0;
+}
+
+std::string vertexCapText(std::uint64_t vertices, std::size_t cap) {
+  return "mesh has " + std::to_string(vertices) + " vertices, above the cap of " + std::to_string(cap);
+}
+
+// The scene's triangles, welded, with the vertex cap applied.
+TriangleMesh meshFromScene(const aiScene* scene, const Assimp::Importer& importer, const std::string& source,
+                           const Eigen::Vector3d& scale, std::string* error, std::size_t vertexCap) {
   TriangleMesh mesh;
-  mesh.source = path;
-  Assimp::Importer importer;
-  // Flatten the node hierarchy into the vertices (DAE files place meshes by nodes).
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                     aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  mesh.source = source;
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
-    if (error) *error = std::string("cannot read mesh: ") + importer.GetErrorString();
+    setError(error, std::string("cannot read mesh: ") + importer.GetErrorString());
     return mesh;
   }
   std::size_t total = 0;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) total += scene->mMeshes[m]->mNumVertices;
   if (total > vertexCap) {
-    if (error)
-      *error =
-          "mesh has " + std::to_string(total) + " vertices, above the cap of " + std::to_string(vertexCap);
+    setError(error, vertexCapText(total, vertexCap));
     return mesh;
   }
   const Eigen::Vector3f s = scale.cast<float>();
@@ -192,16 +221,92 @@ TriangleMesh readMeshFile(const std::string& path, const Eigen::Vector3d& scale,
     for (unsigned f = 0; f < part->mNumFaces; ++f) {
       const aiFace& face = part->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines: not drawn
+      if (face.mIndices[0] >= part->mNumVertices || face.mIndices[1] >= part->mNumVertices ||
+          face.mIndices[2] >= part->mNumVertices) {
+        setError(error, "mesh has a face with a vertex index out of range");
+        mesh.vertices.clear();
+        mesh.triangles.clear();
+        return mesh;
+      }
       mesh.triangles.push_back(
           {offset + face.mIndices[0], offset + face.mIndices[1], offset + face.mIndices[2]});
     }
   }
   weldVertices(mesh);
   if (mesh.triangles.empty()) {
-    if (error) *error = "mesh has no triangles";
+    setError(error, "mesh has no triangles");
     mesh.vertices.clear();
   }
   return mesh;
+}
+
+}  // namespace
+
+TriangleMesh readMeshFile(const std::string& path, const Eigen::Vector3d& scale, std::string* error,
+                          std::size_t vertexCap) {
+  TriangleMesh refused;
+  refused.source = path;
+  const std::string format = meshFormat(fs::path(path).extension().string());
+  if (format.empty()) {
+    setError(error, "mesh format '" + fs::path(path).extension().string() + "' is not STL, OBJ or DAE");
+    return refused;
+  }
+  // Refused before parsing: the file size, and a binary STL's triangle count.
+  std::error_code sizeError;
+  const std::uintmax_t size = fs::file_size(path, sizeError);
+  if (sizeError) {
+    setError(error, "cannot read mesh: " + sizeError.message());
+    return refused;
+  }
+  if (size > kMaxMeshBytes) {
+    setError(error, "the mesh file is " + std::to_string(size) + " bytes, over the " +
+                        byteCapText(kMaxMeshBytes) + " cap");
+    return refused;
+  }
+  if (format == "stl") {
+    std::ifstream in(path, std::ios::binary);
+    unsigned char head[84] = {};
+    in.read(reinterpret_cast<char*>(head), sizeof head);
+    if (const std::uint64_t n = in ? binaryStlVertices(size, head + 80) : 0; n > vertexCap) {
+      setError(error, vertexCapText(n, vertexCap) + " (binary STL header)");
+      return refused;
+    }
+  }
+  Assimp::Importer importer;
+  // Flatten the node hierarchy into the vertices (DAE files place meshes by nodes).
+  const aiScene* scene = importer.ReadFile(path, kImportFlags);
+  return meshFromScene(scene, importer, path, scale, error, vertexCap);
+}
+
+TriangleMesh readMeshBuffer(const std::string& bytes, const std::string& extension,
+                            const Eigen::Vector3d& scale, std::string* error, std::size_t vertexCap) {
+  TriangleMesh refused;
+  refused.source = "<memory>." + extension;
+  const std::string format = meshFormat(extension);
+  if (format.empty()) {
+    setError(error, "mesh format '" + extension + "' is not STL, OBJ or DAE");
+    return refused;
+  }
+  if (bytes.size() > kMaxMeshBytes) {
+    setError(error, "the mesh is " + std::to_string(bytes.size()) + " bytes, over the " +
+                        byteCapText(kMaxMeshBytes) + " cap");
+    return refused;
+  }
+  if (bytes.empty()) {
+    setError(error, "cannot read mesh: no data");
+    return refused;
+  }
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  if (format == "stl" && bytes.size() >= 84) {
+    if (const std::uint64_t n = binaryStlVertices(bytes.size(), data + 80); n > vertexCap) {
+      setError(error, vertexCapText(n, vertexCap) + " (binary STL header)");
+      return refused;
+    }
+  }
+  Assimp::Importer importer;
+  const aiScene* scene =
+      importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, format.c_str());
+  return meshFromScene(scene, importer, refused.source, scale, error, vertexCap);
 }
 
 std::vector<LinkVisual> loadVisuals(const std::string& urdfPath, const RobotModel& model,

@@ -5,6 +5,7 @@
 // moving body each link was merged into. A mesh that cannot be used is a warning and a
 // fallback shape, never an exception.
 
+#include "core/io/InputLimits.hpp"
 #include "core/model/RobotModel.hpp"
 
 #include <Eigen/Core>
@@ -30,7 +31,7 @@ struct LinkVisual {
   TriangleMesh mesh;
 };
 
-constexpr std::size_t kMaxMeshVertices = 2'000'000;  // per file; above: warning + fallback
+// kMaxMeshVertices (per file; above: warning + fallback) and kMaxMeshBytes: core/io/InputLimits.hpp.
 
 // All visuals of the links of `model`'s chain (and their fixed subtrees). `package://NAME/...`
 // resolves against NAME under each packageSearchPath entry, then against the URDF's ancestor
@@ -39,10 +40,16 @@ std::vector<LinkVisual> loadVisuals(const std::string& urdfPath, const RobotMode
                                     const std::vector<std::string>& packageSearchPath,
                                     std::vector<std::string>* warnings);
 
-// One mesh file in its own frame, vertices multiplied by `scale`. On failure: empty mesh and
-// `error` (if given) says why.
+// One mesh file (STL, OBJ or DAE, by its extension) in its own frame, vertices multiplied by
+// `scale`. On failure: empty mesh and `error` (if given) says why. A file over kMaxMeshBytes, or
+// a binary STL whose header counts more than `vertexCap` vertices, is refused before parsing.
 TriangleMesh readMeshFile(const std::string& path, const Eigen::Vector3d& scale, std::string* error,
                           std::size_t vertexCap = kMaxMeshVertices);
+// The same from the bytes of a mesh file; `extension` ("stl", "obj", "dae") names the format.
+// Files that refer to other files (OBJ materials) load without them.
+TriangleMesh readMeshBuffer(const std::string& bytes, const std::string& extension,
+                            const Eigen::Vector3d& scale, std::string* error,
+                            std::size_t vertexCap = kMaxMeshVertices);
 
 // Closed triangle meshes of primitives, centred at their own origin (cylinder along z).
 TriangleMesh boxMesh(const Eigen::Vector3d& size);

@@ -1,10 +1,13 @@
 #include "core/model/UrdfLoader.hpp"
 
+#include "core/io/InputLimits.hpp"
+
 #include <console_bridge/console.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -120,6 +123,13 @@ class ChainBuilder {
       if (link->parent_joint) pathJoints.insert(pathJoints.begin(), link->parent_joint);
     }
     for (const auto& joint : pathJoints) checkChainJoint(*joint);
+    const auto moving = std::count_if(pathJoints.begin(), pathJoints.end(),
+                                      [](const auto& joint) { return isMoving(*joint); });
+    if (moving > kMaxChainJoints) {
+      throw ModelError(source_ + ": the chain from '" + root->name + "' to '" + tip->name + "' has " +
+                       std::to_string(moving) + " moving joints, over the cap of " +
+                       std::to_string(kMaxChainJoints));
+    }
 
     UrdfChain chain;
     RobotModel& model = chain.model;
@@ -357,6 +367,9 @@ std::string readUrdfText(const std::string& path) {
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status)) throw ModelError(path + ": URDF file not found");
   if (std::filesystem::is_directory(status)) throw ModelError(path + ": is a directory, not a URDF file");
+  // Refused before it is read (docs/reliability.md, Limits).
+  if (const std::string problem = fileSizeProblem(path, kMaxUrdfBytes, "URDF file"); !problem.empty())
+    throw ModelError(problem);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ModelError(path + ": cannot open URDF file for reading");
   std::ostringstream text;
@@ -367,9 +380,17 @@ std::string readUrdfText(const std::string& path) {
 
 UrdfChain loadUrdfChainString(const std::string& xml, const UrdfOptions& options,
                               const std::string& sourceName) {
+  if (xml.size() > kMaxUrdfBytes) {
+    throw ModelError(sourceName + ": the URDF is " + std::to_string(xml.size()) + " bytes, over the " +
+                     byteCapText(kMaxUrdfBytes) + " cap");
+  }
   std::string errors;
   const auto urdf = parseCapturing(xml, errors);
   if (!urdf) throw ModelError(sourceName + ": URDF does not parse" + (errors.empty() ? "" : ": " + errors));
+  if (urdf->links_.size() > kMaxUrdfLinks) {
+    throw ModelError(sourceName + ": the URDF has " + std::to_string(urdf->links_.size()) +
+                     " links, over the cap of " + std::to_string(kMaxUrdfLinks));
+  }
   return ChainBuilder(*urdf, sourceName, options).build();
 }
 
