@@ -15,6 +15,7 @@
 #include <optional>
 #include <vector>
 
+class QDockWidget;
 class QLabel;
 class QListWidget;
 class QMenu;
@@ -32,7 +33,11 @@ class CostatePlot;
 class ParameterPanel;
 class PathPlot;
 class SolverController;
+class LimitRunner;
+class SweepPanel;
 class SwitchingPlot;
+struct LimitRun;
+struct SweepPoint;
 class TimePlot;
 class TorquePlot;
 class VelocityPlot;
@@ -62,6 +67,12 @@ class MainWindow : public QMainWindow {
   void pinCurrentRun();
   void clearOverlays();
   void setLiveMaxPayload(bool on);
+  // The trade-off explorer and the direct limit (MainWindowSweep.cpp): the limit runs in the
+  // background and appears as a pinned run "direct limit mp=…".
+  void computeDirectLimit();
+  widgets::SweepPanel* sweepPanel() const { return sweepPanel_; }
+  QDockWidget* sweepDock() const { return sweepDock_; }
+  bool directLimitRunning() const;
 
   // For tests and the benchmark.
   widgets::ParameterPanel* panel() const { return panel_; }
@@ -87,6 +98,7 @@ class MainWindow : public QMainWindow {
   void solutionShown(payload::widgets::ResultPtr result);  // a converged solution is on screen
   void solveFailed(payload::widgets::ResultPtr result);
   void searchFinished(payload::widgets::SearchKind kind, payload::widgets::SearchResultPtr result);
+  void directLimitFinished(bool ok, double mpLimit);  // kg; the overlay is on the plots when ok
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -113,6 +125,9 @@ class MainWindow : public QMainWindow {
   void updateRecentMenu();
   void updateTitle();
   std::optional<OptimalControlProblem> currentProblem(QString* why);
+  void buildSweepUi(QMenu* run);
+  void loadSweepRun(const std::shared_ptr<const widgets::SweepPoint>& point);
+  void onDirectLimit(const std::shared_ptr<const widgets::LimitRun>& run);
 
   ProjectSession session_;
   Project project_;  // session_.project with the panel's edits
@@ -140,6 +155,9 @@ class MainWindow : public QMainWindow {
   QComboBox* speed_ = nullptr;
   QLabel* timeLabel_ = nullptr;
   QMenu* recentMenu_ = nullptr;
+  widgets::SweepPanel* sweepPanel_ = nullptr;
+  QDockWidget* sweepDock_ = nullptr;
+  widgets::LimitRunner* limitRunner_ = nullptr;
 
   widgets::ResultPtr shown_;  // last good solution on screen
   widgets::TrajectoryPtr shownTrajectory_;

@@ -99,6 +99,8 @@ void MainWindow::buildMenus() {
   run->addAction(tr("C&lear overlays"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L), this,
                  &MainWindow::clearOverlays);
 
+  buildSweepUi(run);
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About"), this, [this] {
     QMessageBox::about(

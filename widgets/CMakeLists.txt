@@ -11,6 +11,9 @@ add_library(payload_widgets STATIC
   PathPlot.cpp
   SolverController.cpp
   SolverWorker.cpp
+  SweepPanel.cpp
+  SweepPlot.cpp
+  SweepRunner.cpp
   SwitchingPlot.cpp
   TimePlot.cpp
   TorquePlot.cpp
