@@ -96,23 +96,32 @@ void Solver::report(int meshIteration, double correction, const Eigen::VectorXd&
 
 // Damped Newton on one mesh. The step length is chosen on the affine-invariant merit
 // ‖J⁻¹ r(Y + αΔ)‖² with the current factorisation (a simplified-Newton correction),
-// accepted when it falls below (1 − 2ασ)·‖Δ‖², σ = 0.2, halving α at most five times.
+// accepted when it falls below (1 − 2ασ)·‖Δ‖², σ = 0.2, halving α at most six times.
+// As in bvp4c, the Jacobian is kept while Newton contracts fast: after a full step whose
+// simplified correction is below a tenth of the step, that correction is the next step,
+// with no new Jacobian; if such a step is refused, the Jacobian is evaluated afresh.
 Solver::NewtonOutcome Solver::newton(CollocationSystem& system, Eigen::MatrixXd& Y, int meshIteration) {
   constexpr double kSigma = 0.2;
   constexpr int kMaxHalvings = 6;
   constexpr int kMaxWeakSteps = 30;
+  constexpr double kReuseContraction = 0.1;
   int weakSteps = 0;
   const double tolerance = 0.1 * options_.relTol;
   const int d = system.dimension();
-  Eigen::VectorXd residual, trialResidual;
+  Eigen::VectorXd residual, trialResidual, step, next;
   Eigen::MatrixXd trial(Y.rows(), Y.cols());
+  bool reuse = false;  // step holds the simplified-Newton correction at Y
   for (int k = 0; k < options_.maxNewtonPerMesh; ++k) {
     if (shouldStop()) return NewtonOutcome::Stop;
-    if (!system.evaluate(Y, residual, true)) return NewtonOutcome::NonFinite;
-    ++stats_.jacobianEvaluations;
-    if (!system.factored()) return NewtonOutcome::Singular;
-    const Eigen::VectorXd step = -system.solve(residual);
-    if (!step.allFinite()) return NewtonOutcome::Singular;
+    const bool oldJacobian = reuse;
+    reuse = false;
+    if (!oldJacobian) {
+      if (!system.evaluate(Y, residual, true)) return NewtonOutcome::NonFinite;
+      ++stats_.jacobianEvaluations;
+      if (!system.factored()) return NewtonOutcome::Singular;
+      step = -system.solve(residual);
+      if (!step.allFinite()) return NewtonOutcome::Singular;
+    }
     const Eigen::VectorXd scale = componentScale(Y, step, options_.absTol);
     const double stepNorm2 = scaledSquaredNorm(step, scale);
     const double correction = scaledMax(step, scale);
@@ -133,7 +142,7 @@ Solver::NewtonOutcome Solver::newton(CollocationSystem& system, Eigen::MatrixXd&
     for (int halving = 0; halving <= kMaxHalvings; ++halving) {
       trial = Y + alpha * Eigen::Map<const Eigen::MatrixXd>(step.data(), d, Y.cols());
       if (system.evaluate(trial, trialResidual, false)) {
-        const Eigen::VectorXd next = system.solve(trialResidual);
+        next = system.solve(trialResidual);
         const double merit = next.allFinite() ? scaledSquaredNorm(next, scale) : INFINITY;
         if (merit <= (1.0 - 2.0 * alpha * kSigma) * stepNorm2) {
           accepted = true;
@@ -148,6 +157,7 @@ Solver::NewtonOutcome Solver::newton(CollocationSystem& system, Eigen::MatrixXd&
       alpha *= 0.5;
     }
     if (!accepted) {
+      if (oldJacobian) continue;  // refused with the kept Jacobian: a fresh one at the same Y
       if (bestAlpha == 0.0 || ++weakSteps > kMaxWeakSteps) {
         report(meshIteration, correction, system.mesh(), Y);
         return NewtonOutcome::Failed;
@@ -161,6 +171,10 @@ Solver::NewtonOutcome Solver::newton(CollocationSystem& system, Eigen::MatrixXd&
     // correction the line search computed with this Jacobian) is below the tolerance;
     // a weak step's trial is not trusted for that.
     if (accepted && nextCorrection < tolerance) return NewtonOutcome::Converged;
+    if (accepted && alpha == 1.0 && nextCorrection < kReuseContraction * correction) {
+      step = -next;
+      reuse = true;
+    }
   }
   return NewtonOutcome::Failed;
 }
@@ -222,7 +236,8 @@ BvpSolution Solver::run(Eigen::VectorXd t, Eigen::MatrixXd Y) {
                     Y, system->slopes());
     }
     F = system->slopes();
-    if (!intervalResiduals(problem_, t, Y, F, options_.relTol, options_.absTol, residuals)) {
+    if (!intervalResiduals(problem_, t, Y, F, options_.relTol, options_.absTol, residuals,
+                           &system->midpointSlopes())) {
       return finish(BvpStatus::NonFinite, "not converged: non-finite residual of the interpolant", t, Y, F);
     }
     lastResidual_ = residuals.maxCoeff();

@@ -43,6 +43,8 @@ class CollocationSystem {
 
   // Node slopes f(t_i, y_i) of the last evaluate().
   const Eigen::MatrixXd& slopes() const { return F_; }
+  // Slopes f(t_mid,i, y_mid,i) at the condensed midpoints of the last evaluate().
+  const Eigen::MatrixXd& midpointSlopes() const { return Fmid_; }
 
  private:
   void assemble();

@@ -10,7 +10,8 @@
 namespace payload::bvp {
 
 bool intervalResiduals(BvpProblem& problem, const Eigen::VectorXd& t, const Eigen::MatrixXd& y,
-                       const Eigen::MatrixXd& f, double relTol, double absTol, Eigen::VectorXd& residuals) {
+                       const Eigen::MatrixXd& f, double relTol, double absTol, Eigen::VectorXd& residuals,
+                       const Eigen::MatrixXd* fMid) {
   static const double kOffset = 0.5 * std::sqrt(3.0 / 7.0);
   static const double kPoints[3] = {0.5 - kOffset, 0.5, 0.5 + kOffset};
   static const double kWeights[3] = {49.0 / 180.0, 16.0 / 45.0, 49.0 / 180.0};
@@ -24,7 +25,11 @@ bool intervalResiduals(BvpProblem& problem, const Eigen::VectorXd& t, const Eige
     double sum = 0.0;
     for (int k = 0; k < 3; ++k) {
       hermite(h, kPoints[k], y.col(i), y.col(i + 1), f.col(i), f.col(i + 1), S, &dS);
-      problem.evaluate(t(i) + kPoints[k] * h, S, fS, nullptr);
+      if (k == 1 && fMid) {
+        fS = fMid->col(i);
+      } else {
+        problem.evaluate(t(i) + kPoints[k] * h, S, fS, nullptr);
+      }
       const Eigen::ArrayXd scale = fS.array().abs().max(threshold);
       sum += kWeights[k] * ((dS - fS).array() / scale).square().sum();
     }

@@ -14,8 +14,12 @@ class BvpProblem;
 // leaves the points (1 ± √(3/7))/2 with weight 49/180 and the midpoint with 16/45):
 //   res_i = sqrt(h_i · Σ_k w_k ‖r(τ_k) / scale(τ_k)‖²).
 // The solution is accepted when max_i res_i < relTol. Returns false on non-finite values.
+// fMid (d × intervals), when not null, holds f(t_mid, S(t_mid)) from the collocation
+// equations at the same y (S(t_mid) is the condensed midpoint there): it is used instead
+// of evaluating f again at the midpoints.
 bool intervalResiduals(BvpProblem& problem, const Eigen::VectorXd& t, const Eigen::MatrixXd& y,
-                       const Eigen::MatrixXd& f, double relTol, double absTol, Eigen::VectorXd& residuals);
+                       const Eigen::MatrixXd& f, double relTol, double absTol, Eigen::VectorXd& residuals,
+                       const Eigen::MatrixXd* fMid = nullptr);
 
 // A new mesh from the residuals: an interval whose residual is above relTol is split in
 // 1 + ⌈√(res/relTol) − 1⌉ equal pieces (at most 5; bvp4c adds one or two points); where

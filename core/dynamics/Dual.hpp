@@ -11,6 +11,17 @@
 
 #include <cmath>
 
+// The first-order operators are a few flops each, called millions of times per solve: the
+// compiler must inline them (GCC 12 otherwise keeps some as calls, which cost more than
+// the arithmetic; first derivatives measured 1.4 → 1.1 µs for the two-link arm, 6.3 → 5.2
+// µs for the PUMA). The second-order ones are left to the compiler: forced, they bloat the
+// code (4× the compile time) and run no faster.
+#if defined(__GNUC__) || defined(__clang__)
+#define PAYLOAD_AD_INLINE [[gnu::always_inline]] inline
+#else
+#define PAYLOAD_AD_INLINE inline
+#endif
+
 namespace payload::ad {
 
 struct NoInit {};
@@ -47,75 +58,75 @@ struct Dual {
 };
 
 template <int N>
-inline Dual<N> operator+(const Dual<N>& a, const Dual<N>& b) {
+PAYLOAD_AD_INLINE Dual<N> operator+(const Dual<N>& a, const Dual<N>& b) {
   Dual<N> r{NoInit{}};
   r.v = a.v + b.v;
   for (int k = 0; k < N; ++k) r.d[k] = a.d[k] + b.d[k];
   return r;
 }
 template <int N>
-inline Dual<N> operator-(const Dual<N>& a, const Dual<N>& b) {
+PAYLOAD_AD_INLINE Dual<N> operator-(const Dual<N>& a, const Dual<N>& b) {
   Dual<N> r{NoInit{}};
   r.v = a.v - b.v;
   for (int k = 0; k < N; ++k) r.d[k] = a.d[k] - b.d[k];
   return r;
 }
 template <int N>
-inline Dual<N> operator-(const Dual<N>& a) {
+PAYLOAD_AD_INLINE Dual<N> operator-(const Dual<N>& a) {
   Dual<N> r{NoInit{}};
   r.v = -a.v;
   for (int k = 0; k < N; ++k) r.d[k] = -a.d[k];
   return r;
 }
 template <int N>
-inline Dual<N> operator*(const Dual<N>& a, const Dual<N>& b) {
+PAYLOAD_AD_INLINE Dual<N> operator*(const Dual<N>& a, const Dual<N>& b) {
   Dual<N> r{NoInit{}};
   r.v = a.v * b.v;
   for (int k = 0; k < N; ++k) r.d[k] = a.v * b.d[k] + b.v * a.d[k];
   return r;
 }
 template <int N>
-inline Dual<N> operator*(const Dual<N>& a, double s) {
+PAYLOAD_AD_INLINE Dual<N> operator*(const Dual<N>& a, double s) {
   Dual<N> r{NoInit{}};
   r.v = a.v * s;
   for (int k = 0; k < N; ++k) r.d[k] = a.d[k] * s;
   return r;
 }
 template <int N>
-inline Dual<N> operator*(double s, const Dual<N>& a) {
+PAYLOAD_AD_INLINE Dual<N> operator*(double s, const Dual<N>& a) {
   return a * s;
 }
 template <int N>
-inline Dual<N> operator+(const Dual<N>& a, double s) {
+PAYLOAD_AD_INLINE Dual<N> operator+(const Dual<N>& a, double s) {
   Dual<N> r = a;
   r.v += s;
   return r;
 }
 template <int N>
-inline Dual<N> operator+(double s, const Dual<N>& a) {
+PAYLOAD_AD_INLINE Dual<N> operator+(double s, const Dual<N>& a) {
   return a + s;
 }
 template <int N>
-inline Dual<N> operator-(const Dual<N>& a, double s) {
+PAYLOAD_AD_INLINE Dual<N> operator-(const Dual<N>& a, double s) {
   Dual<N> r = a;
   r.v -= s;
   return r;
 }
 template <int N>
-inline Dual<N> operator-(double s, const Dual<N>& a) {
+PAYLOAD_AD_INLINE Dual<N> operator-(double s, const Dual<N>& a) {
   Dual<N> r = -a;
   r.v += s;
   return r;
 }
 template <int N>
-inline Dual<N> sin(const Dual<N>& a) {
+PAYLOAD_AD_INLINE Dual<N> sin(const Dual<N>& a) {
   const double c = std::cos(a.v);
   Dual<N> r = a * c;
   r.v = std::sin(a.v);
   return r;
 }
 template <int N>
-inline Dual<N> cos(const Dual<N>& a) {
+PAYLOAD_AD_INLINE Dual<N> cos(const Dual<N>& a) {
   const double s = std::sin(a.v);
   Dual<N> r = a * (-s);
   r.v = std::cos(a.v);

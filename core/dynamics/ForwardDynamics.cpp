@@ -29,18 +29,23 @@ void ensureSize(Eigen::VectorXd& v, Eigen::Index n) {
 
 // D(q) by CRBA and its Cholesky factor.
 void factorMassMatrix(const RobotModel& model, Impl& w, const Eigen::VectorXd& q, double mp) {
+  if (w.massKey.matches(model, q, nullptr, mp)) return;
+  w.massKey.model = nullptr;  // invalid until the factorisation succeeds
   crba(model, w.data, q, mp);
   w.llt.compute(w.data.D);
   if (w.llt.info() != Eigen::Success)
     throw ModelError("dynamics: the mass matrix of model '" + model.name +
                      "' is not positive definite (a body without mass or inertia?)");
+  w.massKey.set(model, q, nullptr, mp);
 }
 
 // C + G by RNEA at q̈ = 0.
 void computeBias(const RobotModel& model, Impl& w, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                  double mp) {
+  if (w.biasKey.matches(model, q, &qd, mp)) return;
   rnea(model, w.data, q, qd, w.zero, mp);
   w.bias = w.data.tau;
+  w.biasKey.set(model, q, &qd, mp);
 }
 
 // q̈ = D⁻¹ (U − C − G) (Eq. 5–6), after factorMassMatrix and computeBias.

@@ -7,6 +7,8 @@
 
 #include <Eigen/Cholesky>
 
+#include <cmath>
+
 namespace payload {
 
 struct DynamicsWorkspace::Impl {
@@ -22,7 +24,12 @@ struct DynamicsWorkspace::Impl {
         dqdd_dX(n, 2 * n),
         dDmu_dX(n, 2 * n),
         H(2 * n, 2 * n),
-        engine(DerivativeEngine::create(model)) {}
+        engine(DerivativeEngine::create(model)) {
+    for (Key* key : {&massKey, &biasKey}) {
+      key->q.resize(n);
+      key->qd.resize(n);
+    }
+  }
 
   int n;
   DynamicsData<double> data;
@@ -36,6 +43,28 @@ struct DynamicsWorkspace::Impl {
   Eigen::MatrixXd dDmu_dX;  // ∂(D(q) μ)/∂[q; q̇], μ fixed
   Eigen::MatrixXd H;        // 2n×2n
   std::unique_ptr<DerivativeEngine> engine;
+
+  // The arguments llt and bias were last computed for: a call with the same model, q, q̇
+  // and mp (bit for bit) reuses them, so a control law followed by the costate terms at
+  // the same state factors D(q) once.
+  struct Key {
+    const RobotModel* model = nullptr;
+    Eigen::Vector3d gravity = Eigen::Vector3d::Constant(std::nan(""));
+    Eigen::VectorXd q, qd;
+    double mp = std::nan("");
+    bool matches(const RobotModel& m, const Eigen::VectorXd& q_, const Eigen::VectorXd* qd_, double mp_) const {
+      return model == &m && gravity == m.gravity && mp == mp_ && q.size() == q_.size() && q == q_ &&
+             (!qd_ || (qd.size() == qd_->size() && qd == *qd_));
+    }
+    void set(const RobotModel& m, const Eigen::VectorXd& q_, const Eigen::VectorXd* qd_, double mp_) {
+      model = &m;
+      gravity = m.gravity;
+      q = q_;  // sized n at construction: no allocation
+      if (qd_) qd = *qd_;
+      mp = mp_;
+    }
+  };
+  Key massKey, biasKey;
 };
 
 }  // namespace payload

@@ -58,8 +58,12 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
     OcpSolveOptions solve = options.solve;
     solve.timeCap = std::min(solve.timeCap, std::max(1e-3, options.timeCap - elapsed(start)));
     // Near the limit a failed warm start means the step was too long: halve it rather than
-    // spend the time on a cold start and a continuation.
-    if (warm) solve.coldAfterWarm = false;
+    // spend the time on a cold start, a continuation or a second, finer mesh (there the
+    // failed attempts used to refine to hundreds of nodes and took most of the search).
+    if (warm) {
+      solve.coldAfterWarm = false;
+      solve.maxFailedMeshes = 1;
+    }
     OcpResult r = solveOcp(p, solve, warm);
     ++out.solves;
     out.newtonIterations += r.newtonIterations;

@@ -104,6 +104,7 @@ class Attempts {
     c.absTol = options_.absTol;
     c.maxNodes = options_.nodeCap;
     c.maxNewtonIterations = options_.maxNewtonIterations;
+    c.maxFailedMeshes = options_.maxFailedMeshes;
     c.maxTime_s = std::max(1e-3, options_.timeCap - elapsed(start_));
     c.cancel = options_.cancel;
     if (options_.progress) {

@@ -40,6 +40,7 @@ struct OcpSolveOptions {
   double timeCap = 60.0;          // s, per call of solveOcp (all attempts)
   bool continuation = true;       // try the loosened-limits path when the cold start fails
   bool coldAfterWarm = true;      // try a cold start when a warm one fails
+  int maxFailedMeshes = 2;        // collocation: meshes in a row on which Newton may fail
   int maxContinuationSteps = 200;
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const OcpProgress&)> progress;

@@ -4,6 +4,7 @@ payload_add_gtest(core_dynamics_tests core
   test_closed_form.cpp
   test_derivatives.cpp
   test_energy.cpp
+  test_factorisation_reuse.cpp
 )
 
 # orocos-kdl as an independent peer (test-only dependency, never linked into payload_core).

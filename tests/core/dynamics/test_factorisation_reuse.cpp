@@ -1,0 +1,79 @@
+// The workspace reuses D(q)'s factorisation and C + G when called again at the same model,
+// q, q̇ and mp: every call must give the same numbers as a fresh workspace, whatever
+// was evaluated in between (other states, payloads, gravity).
+
+#include "core/dynamics/DynamicsWorkspace.hpp"
+#include "core/dynamics/ForwardDynamics.hpp"
+#include "tests/core/dynamics/DynamicsTestModels.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace payload;
+
+struct State {
+  Eigen::VectorXd q, qd, U, lambda2;
+  double mp;  // kg
+};
+
+CostateTerms freshTerms(const RobotModel& model, const State& s) {
+  DynamicsWorkspace ws(model);
+  CostateTerms out(model.dof());
+  costateTerms(model, ws, s.q, s.qd, s.U, s.lambda2, s.mp, out, true);
+  return out;
+}
+
+void expectSame(const CostateTerms& a, const CostateTerms& b) {
+  EXPECT_EQ(a.qdd, b.qdd);
+  EXPECT_EQ(a.Z, b.Z);
+  EXPECT_EQ(a.g, b.g);
+  EXPECT_EQ(a.dqdd_dq, b.dqdd_dq);
+  EXPECT_EQ(a.dqdd_dqd, b.dqdd_dqd);
+  EXPECT_EQ(a.dg_dX, b.dg_dX);
+  EXPECT_EQ(a.dZlambda_dq, b.dZlambda_dq);
+}
+
+TEST(FactorisationReuse, InterleavedStatesMatchAFreshWorkspace) {
+  RobotModel model = testmodels::makeTwoLinkModel();
+  const int n = model.dof();
+  const State a{Eigen::Vector2d(0.3, -1.1), Eigen::Vector2d(0.5, 0.2), Eigen::Vector2d(3.0, -1.0),
+                Eigen::Vector2d(0.7, -0.4), 2.0};
+  State b = a;
+  b.q(1) += 1e-9;  // differs in one component only, by a hair
+  State c = a;
+  c.qd(0) = -0.5;  // same q (mass matrix reusable), other q̇ (bias not)
+  State d = a;
+  d.mp = 4.0;  // same state, other payload
+  const State order[] = {a, b, a, c, a, d, a, a};
+  DynamicsWorkspace ws(model);
+  CostateTerms out(n);
+  Eigen::VectorXd N, qdd;
+  Eigen::MatrixXd Z;
+  for (const State& s : order) {
+    // The control law's call first, as HamiltonianSystem does, then the costate terms.
+    forwardDynamicsNZ(model, ws, s.q, s.qd, s.mp, N, Z);
+    costateTerms(model, ws, s.q, s.qd, s.U, s.lambda2, s.mp, out, true);
+    expectSame(out, freshTerms(model, s));
+    forwardDynamics(model, ws, s.q, s.qd, s.U, s.mp, qdd);
+    EXPECT_EQ(qdd, out.qdd);
+  }
+}
+
+TEST(FactorisationReuse, AChangedGravitySeesANewBias) {
+  RobotModel model = testmodels::makeTwoLinkModel();
+  const Eigen::VectorXd q = Eigen::Vector2d(0.3, -1.1), qd = Eigen::Vector2d(0.5, 0.2);
+  const Eigen::VectorXd U = Eigen::Vector2d(3.0, -1.0);
+  DynamicsWorkspace ws(model);
+  Eigen::VectorXd before, after;
+  forwardDynamics(model, ws, q, qd, U, 1.0, before);
+  model.gravity *= 0.5;
+  forwardDynamics(model, ws, q, qd, U, 1.0, after);
+  DynamicsWorkspace fresh(model);
+  Eigen::VectorXd expected;
+  forwardDynamics(model, fresh, q, qd, U, 1.0, expected);
+  EXPECT_EQ(after, expected);
+  EXPECT_GT((after - before).norm(), 1e-3);
+}
+
+}  // namespace
