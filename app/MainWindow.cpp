@@ -8,6 +8,7 @@
 #include "widgets/CostatePlot.hpp"
 #include "widgets/ParameterPanel.hpp"
 #include "widgets/PathPlot.hpp"
+#include "widgets/ReplayRunner.hpp"
 #include "widgets/SolverController.hpp"
 #include "widgets/SwitchingPlot.hpp"
 #include "widgets/TorquePlot.hpp"
@@ -209,6 +210,11 @@ void MainWindow::buildUi() {
   connect(cancelButton_, &QPushButton::clicked, this, &MainWindow::cancelSearch);
   statusBar()->addWidget(solveStatus_, 1);
   statusBar()->addPermanentWidget(progressLabel_);
+  replay_ = new ReplayRunner(this);
+  statusBar()->addPermanentWidget(replay_->label());
+  connect(this, &MainWindow::solutionShown, replay_,
+          [this](const ResultPtr& r) { replay_->request(r, shownTrajectory_); });
+  connect(replay_, &ReplayRunner::replayed, velocity_, &VelocityPlot::setReplay);
   statusBar()->addPermanentWidget(searchProgress_);
   statusBar()->addPermanentWidget(cancelButton_);
 

@@ -32,6 +32,7 @@ class ArmView;
 class CostatePlot;
 class ParameterPanel;
 class PathPlot;
+class ReplayRunner;
 class SolverController;
 class LimitRunner;
 class SweepPanel;
@@ -82,6 +83,7 @@ class MainWindow : public QMainWindow {
   widgets::PathPlot* pathPlot() const { return path_; }
   widgets::SwitchingPlot* switchingPlot() const { return switching_; }
   widgets::ArmView* armView() const { return armView_; }
+  widgets::ReplayRunner* replayRunner() const { return replay_; }
   QSlider* timeScrubber() const { return scrubber_; }
   std::vector<widgets::TimePlot*> plots() const;
   widgets::ResultPtr currentResult() const { return shown_; }
@@ -141,6 +143,7 @@ class MainWindow : public QMainWindow {
   widgets::CostatePlot* costate_ = nullptr;
   widgets::SwitchingPlot* switching_ = nullptr;
   widgets::ArmView* armView_ = nullptr;
+  widgets::ReplayRunner* replay_ = nullptr;  // the open-loop replay check
   QSplitter* mainSplitter_ = nullptr;
   QSplitter* plotSplitter_ = nullptr;
   QLabel* solveStatus_ = nullptr;

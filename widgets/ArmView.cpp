@@ -1,10 +1,14 @@
 #include "widgets/ArmView.hpp"
 
 #include "widgets/ArmGeometry.hpp"
+#include "widgets/ArmView3D.hpp"
+
+#include "core/model/PlanarInverseKinematics.hpp"
 
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -33,21 +37,66 @@ void ArmView::setArm(std::shared_ptr<const ArmGeometry> arm, std::vector<LinkVis
     reach_ = std::max(length, 0.2);
   }
   q_ = Eigen::VectorXd::Zero(n);
+  planar_ = !arm_ || planarArmOf(arm_->model()).has_value();
+  resetView();
+  QString why;
+  if (planar_) {
+    useFallback(tr("a planar arm: the 2-D view"));
+  } else if (glFailed_) {
+    useFallback(fallbackReason_);
+  } else if (!openGlAvailable(&why)) {
+    useFallback(tr("no OpenGL (%1): the projected view").arg(why));
+  } else {
+    if (!gl_) {
+      gl_ = new ArmView3D(this);
+      auto* layout = new QVBoxLayout(this);
+      layout->setContentsMargins(0, 0, 0, 0);
+      layout->addWidget(gl_);
+      connect(gl_, &ArmView3D::failed, this, [this](const QString& reason) {
+        glFailed_ = true;
+        useFallback(tr("the 3-D view failed (%1): the projected view").arg(reason));
+      });
+    }
+    fallbackReason_.clear();
+    gl_->setArm(arm_, visuals_);
+    gl_->setStale(stale_);
+    gl_->show();
+  }
   update();
+}
+
+void ArmView::useFallback(const QString& why) {
+  fallbackReason_ = why;
+  if (gl_) gl_->hide();
+  update();
+}
+
+bool ArmView::usingOpenGL() const { return gl_ && !gl_->isHidden() && !glFailed_; }
+
+int ArmView::drawnTriangles() const { return usingOpenGL() ? gl_->drawnTriangles() : drawnTriangles_; }
+
+void ArmView::resetView() {
+  // Planar arms face the viewer (their x–z plane); spatial ones are seen obliquely.
+  yaw_ = planar_ ? 0.0 : 0.6;
+  pitch_ = planar_ ? 0.0 : 0.35;
+  zoom_ = 1.0;
 }
 
 void ArmView::setConfiguration(const Eigen::VectorXd& q) {
   q_ = q;
+  if (usingOpenGL()) gl_->setConfiguration(q);
   update();
 }
 
 void ArmView::setStale(bool stale) {
   stale_ = stale;
+  if (usingOpenGL()) gl_->setStale(stale);
   update();
 }
 
 void ArmView::setCaption(const QString& caption) {
   caption_ = caption;
+  if (usingOpenGL()) gl_->setCaption(caption);
   update();
 }
 
@@ -64,6 +113,7 @@ Eigen::Matrix3d ArmView::view() const {
 }
 
 void ArmView::paintEvent(QPaintEvent*) {
+  if (usingOpenGL()) return;  // the 3-D child covers this widget
   QPainter p(this);
   p.setRenderHint(QPainter::Antialiasing, true);
   p.fillRect(rect(), QColor(250, 250, 252));
@@ -137,6 +187,10 @@ void ArmView::paintEvent(QPaintEvent*) {
   p.setBrush(stale_ ? QColor(150, 150, 150) : QColor(230, 120, 30));
   p.drawEllipse(project(points.back()), 7.0, 7.0);  // the payload
 
+  if (!planar_) {  // say why this is not the 3-D view
+    p.setPen(QColor(140, 140, 140));
+    p.drawText(QRect(6, height() - 22, width() - 12, 18), Qt::AlignLeft | Qt::AlignBottom, fallbackReason_);
+  }
   p.setPen(QColor(60, 60, 60));
   p.drawText(QRect(6, 4, width() - 12, 20), Qt::AlignLeft | Qt::AlignTop,
              caption_ + (stale_ ? tr("  (stale)") : QString()));
@@ -153,8 +207,7 @@ void ArmView::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void ArmView::mouseDoubleClickEvent(QMouseEvent*) {
-  yaw_ = pitch_ = 0.0;
-  zoom_ = 1.0;
+  resetView();
   update();
 }
 

@@ -1,8 +1,10 @@
 #include "widgets/ParameterPanel.hpp"
 
+#include "widgets/EndpointEntry.hpp"
 #include "widgets/ValueControls.hpp"
 
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
@@ -10,6 +12,7 @@
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace payload::widgets {
@@ -83,6 +86,7 @@ void ParameterPanel::setProject(const Project& project, const RobotModel& model)
   }
   q0_.clear();
   qf_.clear();
+  endpoints_ = nullptr;
   weights_.clear();
   body_ = new QWidget;
   auto* v = new QVBoxLayout(body_);
@@ -103,10 +107,30 @@ void ParameterPanel::setProject(const Project& project, const RobotModel& model)
       auto* c = new LinearControl(lo, hi, prismatic ? 3 : 1, unit);
       const auto& values = end == 0 ? project.task.q0Degrees : project.task.qfDegrees;
       c->setValue(static_cast<size_t>(i) < values.size() ? values[static_cast<size_t>(i)] : 0.0);
-      connect(c, &LinearControl::valueChanged, this, emitChanged);
+      connect(c, &LinearControl::valueChanged, this, [this, end, i](double, bool dragging) {
+        exact_[end][static_cast<size_t>(i)] = std::numeric_limits<double>::quiet_NaN();
+        showEndpoint(end);
+        emit changed(dragging);
+      });
       tf->addRow(QStringLiteral("%1 %2").arg(end == 0 ? "q0" : "qf").arg(QString::fromStdString(j.name)), c);
       (end == 0 ? q0_ : qf_).push_back(c);
     }
+  }
+  for (auto& e : exact_) e.assign(static_cast<size_t>(n), std::numeric_limits<double>::quiet_NaN());
+  if (auto planar = planarArmOf(model)) {
+    endpoints_ = new EndpointEntry(std::move(*planar));
+    endpoints_->setObjectName(QStringLiteral("endpointEntry"));
+    tf->addRow(tr("End effector"), endpoints_);
+    connect(endpoints_, &EndpointEntry::pointSolved, this, [this](int end, const Eigen::VectorXd& q) {
+      for (int i = 0; i < q.size(); ++i) {
+        const double degrees = q(i) * kDeg;
+        (end == 0 ? q0_ : qf_)[static_cast<size_t>(i)]->setValue(degrees);
+        exact_[end][static_cast<size_t>(i)] = degrees;
+      }
+      emit changed(false);
+    });
+    showEndpoint(0);
+    showEndpoint(1);
   }
   tf_ = new LinearControl(0.05, 20.0, 2, tr(" s"));
   tf_->setValue(project.task.tf);
@@ -169,8 +193,8 @@ Project ParameterPanel::apply(Project p) const {
   p.task.q0Degrees.assign(static_cast<size_t>(n), 0.0);
   p.task.qfDegrees.assign(static_cast<size_t>(n), 0.0);
   for (int i = 0; i < n; ++i) {
-    p.task.q0Degrees[static_cast<size_t>(i)] = q0_[static_cast<size_t>(i)]->value();
-    p.task.qfDegrees[static_cast<size_t>(i)] = qf_[static_cast<size_t>(i)]->value();
+    p.task.q0Degrees[static_cast<size_t>(i)] = jointDegrees(0, i);
+    p.task.qfDegrees[static_cast<size_t>(i)] = jointDegrees(1, i);
   }
   if (tf_) p.task.tf = tf_->value();
   if (mp_) p.mp = mp_->value();
@@ -191,6 +215,25 @@ Project ParameterPanel::apply(Project p) const {
     p.solver.method =
         method_->currentData().toString() == "shooting" ? SolverMethod::Shooting : SolverMethod::Collocation;
   return p;
+}
+
+double ParameterPanel::jointDegrees(int end, int joint) const {
+  const LinearControl* c = (end == 0 ? q0_ : qf_)[static_cast<size_t>(joint)];
+  const double exact = exact_[end][static_cast<size_t>(joint)];
+  // The spin box rounds to its decimals; the IK angle it shows is kept unrounded.
+  if (std::isfinite(exact) &&
+      std::abs(exact - c->value()) <= 0.5 * std::pow(10.0, -c->spinBox()->decimals()) + 1e-12)
+    return exact;
+  return c->value();
+}
+
+void ParameterPanel::showEndpoint(int end) {
+  if (!endpoints_) return;
+  const auto& controls = end == 0 ? q0_ : qf_;
+  if (static_cast<int>(controls.size()) != endpoints_->arm().dof()) return;
+  Eigen::VectorXd q(static_cast<Eigen::Index>(controls.size()));
+  for (Eigen::Index i = 0; i < q.size(); ++i) q(i) = jointDegrees(end, static_cast<int>(i)) / kDeg;
+  endpoints_->showConfiguration(end, q);
 }
 
 void ParameterPanel::setMaxPayload(double mpMax, bool found, bool stale, const QString& note) {

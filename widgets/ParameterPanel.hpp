@@ -1,7 +1,8 @@
 #pragma once
 
 // The parameter panel: the task (q0, qf per joint in degrees within the joint limits; tf),
-// the payload mp, the diagonals of W1, W2, R, Wp, Wv (logarithmic sliders with an exact 0),
+// for planar arms the end-effector start and end points (x, z) solved by inverse kinematics
+// (EndpointEntry), the payload mp, the diagonals of W1, W2, R, Wp, Wv (logarithmic sliders with an exact 0),
 // the costate formulation and the method, the live maximum payload next to the sliders and
 // the "Find maximum payload" button. It edits a Project; it never solves.
 
@@ -21,6 +22,7 @@ class QVBoxLayout;
 
 namespace payload::widgets {
 
+class EndpointEntry;
 class LinearControl;
 class LogSlider;
 
@@ -47,6 +49,8 @@ class ParameterPanel : public QWidget {
   QComboBox* method() const { return method_; }
   QLabel* maxPayloadLabel() const { return maxPayload_; }
   QPushButton* findMaxButton() const { return findMax_; }
+  // The end-effector point entry; null when the arm is not planar.
+  EndpointEntry* endpoints() const { return endpoints_; }
 
  signals:
   // A value changed; `dragging` while a slider is held (the solve is debounced then).
@@ -54,9 +58,16 @@ class ParameterPanel : public QWidget {
   void findMaxPayloadClicked();
 
  private:
+  double jointDegrees(int end, int joint) const;  // deg, q0 (end 0) or qf (end 1)
+  void showEndpoint(int end);
+
   QVBoxLayout* layout_;
   QWidget* body_ = nullptr;
   std::vector<LinearControl*> q0_, qf_;
+  // deg: the unrounded angles of the last inverse-kinematics solve of each end (NaN: none,
+  // or the user moved that joint since), so the path starts exactly at the entered point.
+  std::vector<double> exact_[2];
+  EndpointEntry* endpoints_ = nullptr;
   LinearControl* tf_ = nullptr;
   LinearControl* mp_ = nullptr;
   std::map<QString, std::vector<LogSlider*>> weights_;

@@ -1,7 +1,9 @@
 #pragma once
 
-// Joint velocities q̇(t) (the paper's Figs. 5 and 7).
+// Joint velocities q̇(t) (the paper's Figs. 5 and 7), with the open-loop replay's q̇(t)
+// dashed over the current run when it has been replayed (ReplayRunner).
 
+#include "widgets/ReplayRunner.hpp"
 #include "widgets/TimePlot.hpp"
 
 namespace payload::widgets {
@@ -10,9 +12,14 @@ class VelocityPlot : public TimePlot {
   Q_OBJECT
  public:
   explicit VelocityPlot(QWidget* parent = nullptr);
+  // The replay of the current run (drawn only while that run is the current one).
+  void setReplay(ReplayPtr replay);
 
  protected:
   void rebuild(const PlotRuns& runs) override;
+
+ private:
+  ReplayPtr replay_;
 };
 
 }  // namespace payload::widgets

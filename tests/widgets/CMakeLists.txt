@@ -15,6 +15,7 @@ payload_add_qtest(studio_search test_studio_search.cpp)
 # The CSV test compares with payload-cli's own output.
 target_compile_definitions(studio_search PRIVATE PAYLOAD_CLI="$<TARGET_FILE:payload-cli>")
 add_dependencies(studio_search payload-cli)
+payload_add_qtest(studio_extras test_studio_extras.cpp)
 # The trade-off explorer (issue 7): sweep panel against core's search, cancel, click, limit overlay.
 payload_add_qtest(studio_sweep test_studio_sweep.cpp)
 set_tests_properties(widgets.studio_sweep PROPERTIES TIMEOUT 600)

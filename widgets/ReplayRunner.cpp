@@ -1,0 +1,84 @@
+#include "widgets/ReplayRunner.hpp"
+
+#include <QLabel>
+
+#include <chrono>
+
+namespace payload::widgets {
+
+ReplayRunner::ReplayRunner(QObject* parent) : QObject(parent), label_(new QLabel) {
+  qRegisterMetaType<ReplayPtr>();
+  pool_.setMaxThreadCount(1);  // replays run one after the other, never on the UI thread
+  idle_.setSingleShot(true);
+  idle_.setInterval(400);  // ms of no new solution before a deferred replay runs
+  connect(&idle_, &QTimer::timeout, this, &ReplayRunner::start);
+  label_->setObjectName(QStringLiteral("replayStatus"));
+  label_->setToolTip(
+      tr("Open-loop replay: the solved torques U(t) applied to the forward dynamics alone "
+         "(CVODE, tight tolerances). Terminal error is Eq. 26 at the replayed X(tf); max deviation "
+         "is the largest difference from the BVP's q and q̇ (a check of the BVP's accuracy)."));
+}
+
+ReplayRunner::~ReplayRunner() {
+  latest_->store(0);
+  pool_.waitForDone();  // a running replay finishes (bounded: CVODE's step cap)
+}
+
+void ReplayRunner::request(ResultPtr result, TrajectoryPtr trajectory) {
+  if (!result || !result->converged()) return;
+  result_ = std::move(result);
+  trajectory_ = std::move(trajectory);
+  latest_->store(++pendingId_);  // supersedes a queued or running replay
+  const bool cheap = costRatio_ >= 0.0 && costRatio_ <= budget_;
+  label_->setStyleSheet(QStringLiteral("color: #888;"));
+  if (costRatio_ < 0.0 || cheap) {
+    idle_.stop();
+    start();
+  } else {
+    label_->setText(tr("replay: waiting for the sliders to rest…"));
+    idle_.start();  // restarted by every new solution
+  }
+}
+
+void ReplayRunner::start() {
+  if (!result_) return;
+  const quint64 id = pendingId_;
+  label_->setText(tr("replay: running…"));
+  auto figures = std::make_shared<ReplayFigures>();
+  figures->result = result_;
+  figures->trajectory = trajectory_;
+  auto latest = latest_;
+  pool_.start([this, id, figures, latest] {
+    if (latest->load() != id) return;  // superseded before it started
+    const auto begin = std::chrono::steady_clock::now();
+    figures->replay = sim::replayOpenLoop(*figures->result);
+    figures->time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    if (latest->load() != id) return;
+    QMetaObject::invokeMethod(
+        this, [this, id, figures] { finished(id, figures); }, Qt::QueuedConnection);
+  });
+}
+
+void ReplayRunner::finished(quint64 id, ReplayPtr figures) {
+  if (id != pendingId_) return;  // a newer solution is on screen
+  doneId_ = id;
+  last_ = figures;
+  const double solve = figures->result->time_s;
+  costRatio_ = solve > 0.0 ? figures->time_s / solve : 1.0;
+  label_->setText(describe(*figures));
+  label_->setStyleSheet(figures->replay.ok ? QString() : QStringLiteral("color: #b00000;"));
+  emit replayed(figures);
+}
+
+QString ReplayRunner::describe(const ReplayFigures& f) {
+  const sim::ReplayResult& r = f.replay;
+  if (!r.ok) return tr("replay failed: %1").arg(QString::fromStdString(r.message));
+  return tr("replay: terminal error %1 · max deviation %2 rad, %3 rad/s · %4 switches · %5 ms")
+      .arg(r.terminalError, 0, 'g', 3)
+      .arg(r.maxDeviationQ, 0, 'g', 3)
+      .arg(r.maxDeviationQd, 0, 'g', 3)
+      .arg(r.switches)
+      .arg(f.time_s * 1e3, 0, 'f', 1);
+}
+
+}  // namespace payload::widgets
