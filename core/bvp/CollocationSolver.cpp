@@ -4,7 +4,9 @@
 #include "core/bvp/CollocationSystem.hpp"
 #include "core/bvp/MeshRefinement.hpp"
 #include "core/bvp/SolveLimits.hpp"
+#include "core/bvp/StopPolling.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -55,6 +57,11 @@ class Solver {
   Solver(BvpProblem& problem, const CollocationOptions& options) : problem_(problem), options_(options) {}
 
   BvpSolution run(Eigen::VectorXd t, Eigen::MatrixXd Y);
+  // After a StopRequested from inside an evaluation: the status, the statistics so far and
+  // the initial guess (the iterate was mid-update).
+  BvpSolution stopped(BvpStatus status, const Eigen::VectorXd& t, const Eigen::MatrixXd& Y) {
+    return finish(status, statusDescription(status), t, Y, Eigen::MatrixXd::Zero(Y.rows(), Y.cols()));
+  }
 
  private:
   enum class NewtonOutcome { Converged, Failed, Singular, NonFinite, Stop };
@@ -280,8 +287,17 @@ BvpSolution Solver::run(Eigen::VectorXd t, Eigen::MatrixXd Y) {
 
 BvpSolution solveCollocation(BvpProblem& problem, const Eigen::VectorXd& t, const Eigen::MatrixXd& y,
                              const CollocationOptions& options) {
-  Solver solver(problem, options);
-  return solver.run(t, y);
+  // The cancel flag and the time cap are also polled at every evaluation of f (StopPolling.hpp).
+  const auto now = Clock::now();
+  const double cap = std::clamp(options.maxTime_s, 0.0, 1e7);  // s
+  PollingProblem polled(problem, options.cancel,
+                        now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(cap)));
+  Solver solver(polled, options);
+  try {
+    return solver.run(t, y);
+  } catch (const StopRequested& stop) {
+    return solver.stopped(stop.status, t, y);
+  }
 }
 
 }  // namespace payload::bvp
