@@ -162,7 +162,9 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
     result.iterations += mesh.iterations;
     const bool solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
     if (!solved) {
-      result.status = status == Ipopt::User_Requested_Stop        ? "cancelled"
+      const bool cancelled = status == Ipopt::User_Requested_Stop ||
+                             (options.cancel && options.cancel->load(std::memory_order_relaxed));
+      result.status = cancelled                                    ? "cancelled"
                       : status == Ipopt::Maximum_CpuTime_Exceeded ? "time_cap"
                       : result.intervals > 0                      ? "not_converged"
                                                                   : "failed";

@@ -159,6 +159,9 @@ void HermiteSimpsonNlp::constraintValues(double* g) const {
 
 bool HermiteSimpsonNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt::Index,
                                Ipopt::Number* g) {
+  // Cancelled: no more work (IPOPT stops at its next intermediate callback, or on the
+  // failed evaluation; findPayloadLimit reports "cancelled" either way).
+  if (cancel_ && cancel_->load(std::memory_order_relaxed)) return false;
   try {
     if (new_x || !haveX_) evaluate(x);
   } catch (const std::exception&) {
@@ -230,6 +233,7 @@ bool HermiteSimpsonNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool ne
     });
     return e == nele_jac;
   }
+  if (cancel_ && cancel_->load(std::memory_order_relaxed)) return false;
   try {
     if (new_x || !haveX_) evaluate(x);
   } catch (const std::exception&) {
@@ -258,6 +262,9 @@ void HermiteSimpsonNlp::hessianEntries(const double* x, const double* lambda,
   const bool values = x != nullptr;
   double hmm = 0.0;  // ∂²L/∂mp², summed over the points
   for (int j = 0; j < points(); ++j) {
+    // The exact Hessian is the longest evaluation (second derivatives at every point):
+    // cancellation is polled per point; eval_h turns the throw into a failed evaluation.
+    if (values && cancel_ && cancel_->load(std::memory_order_relaxed)) throw std::runtime_error("cancelled");
     if (values) {
       // μ_j: the weight of q̈_j in the q̇ rows of the intervals touching point j.
       mu_.setZero();

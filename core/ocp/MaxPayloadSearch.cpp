@@ -75,12 +75,25 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
   double mp = options.mpMin;
   OcpResult first = attempt(mp, nullptr);
   if (!acceptable(first)) {
+    // Why the first payload failed decides the status: a stop (cancel, time cap) or a
+    // non-finite problem is not a statement about feasibility.
     out.failedSolves = 1;
-    out.status = stopped() ? "cancelled" : "infeasible";
-    out.message = stopped()
-                      ? "cancelled"
-                      : "no feasible payload: the problem has no solution at mp_min = " + std::to_string(mp) +
-                            " kg (" + first.bvp.message + ")";
+    const bvp::BvpStatus why = first.bvp.status;
+    if (stopped() || why == bvp::BvpStatus::Cancelled) {
+      out.status = "cancelled";
+      out.message = "cancelled";
+    } else if (why == bvp::BvpStatus::TimeCap || elapsed(start) >= options.timeCap) {
+      out.status = "time_cap";
+      out.message = "time_cap: stopped before the first payload (mp_min = " + std::to_string(mp) +
+                    " kg) solved (" + first.bvp.message + ")";
+    } else if (why == bvp::BvpStatus::NonFinite) {
+      out.status = "non_finite";
+      out.message = "non_finite: " + first.bvp.message;
+    } else {
+      out.status = "infeasible";
+      out.message = "no feasible payload: the problem has no solution at mp_min = " + std::to_string(mp) +
+                    " kg (" + first.bvp.message + ")";
+    }
     out.time_s = elapsed(start);
     return out;
   }
@@ -113,7 +126,7 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
       mp += step;
       keep(std::move(r));
     } else {
-      if (r.bvp.status == bvp::BvpStatus::Cancelled) {
+      if (r.bvp.status == bvp::BvpStatus::Cancelled || stopped()) {
         out.status = "cancelled";
         break;
       }

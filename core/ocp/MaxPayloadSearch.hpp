@@ -33,7 +33,9 @@ struct PayloadSearchOptions {
 struct PayloadSearchResult {
   bool found = false;  // at least mp_min is feasible
   double mpMax = 0.0;  // kg, last accepted payload
-  std::string status;  // "found", "infeasible", "cancelled", "time_cap", "iteration_cap"
+  // "found", "infeasible", "cancelled", "time_cap", "iteration_cap", or "non_finite" (a
+  // number of the problem is not finite; the message says which)
+  std::string status;
   std::string message;
   std::vector<double> accepted;                        // kg, in order
   std::vector<std::shared_ptr<const OcpResult>> runs;  // the accepted solutions, same order

@@ -5,10 +5,12 @@
 #include "core/dynamics/DynamicsWorkspace.hpp"
 #include "core/dynamics/ForwardDynamics.hpp"
 #include "core/io/Project.hpp"
+#include "core/model/RobotModel.hpp"
 #include "core/ocp/HamiltonianSystem.hpp"
 
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 namespace payload {
 
@@ -185,6 +187,16 @@ class Attempts {
     return elapsed(start_) >= options_.timeCap || (options_.cancel && options_.cancel->load());
   }
 
+  // Not attempted: a number of the problem is not finite (why says which).
+  OcpResult refuse(const OptimalControlProblem& p, std::string why) const {
+    OcpResult result;
+    result.problem = p;
+    result.start = "cold";
+    result.bvp.status = bvp::BvpStatus::NonFinite;
+    result.bvp.message = "not attempted: " + std::move(why);
+    return finish(std::move(result), 0);
+  }
+
   OcpResult finish(OcpResult result, int steps) const {
     result.solves = solves_;
     result.newtonIterations = newton_;
@@ -225,9 +237,12 @@ class Attempts {
     if (theta < 1.0) {
       // Ran out of steps or time before the target.
       OcpResult failed = last;
-      failed.bvp.status = outOfTime() ? bvp::BvpStatus::TimeCap : bvp::BvpStatus::IterationCap;
-      failed.bvp.message =
-          "not converged: the continuation stopped before the target (θ = " + std::to_string(theta) + ")";
+      const bool cancelled = options_.cancel && options_.cancel->load();
+      failed.bvp.status = cancelled     ? bvp::BvpStatus::Cancelled
+                          : outOfTime() ? bvp::BvpStatus::TimeCap
+                                        : bvp::BvpStatus::IterationCap;
+      failed.bvp.message = std::string(cancelled ? "cancelled" : "not converged") +
+                           ": the continuation stopped before the target (θ = " + std::to_string(theta) + ")";
       return failed;
     }
     return last;
@@ -253,6 +268,41 @@ OcpSolveOptions solveOptionsFrom(const SolverSettings& s) {
   o.timeCap = s.timeCap;
   o.continuation = s.continuation;
   return o;
+}
+
+std::string nonFiniteValue(const OptimalControlProblem& p) {
+  const std::string prefix = "non-finite value in the problem: ";
+  auto finite = [](const auto& m) { return m.size() == 0 || m.allFinite(); };
+  if (p.model) {
+    const RobotModel& m = *p.model;
+    for (size_t i = 0; i < m.bodies.size(); ++i) {
+      const BodyInertia& b = m.bodies[i];
+      const std::string body =
+          (i < m.joints.size() ? "link '" + m.joints[i].childLink + "'" : std::string("link")) + " (body " +
+          std::to_string(i + 1) + ")";
+      if (!std::isfinite(b.mass)) return prefix + "mass of " + body;
+      if (!finite(b.com)) return prefix + "centre of mass of " + body;
+      if (!finite(b.inertiaAtCom)) return prefix + "inertia of " + body;
+    }
+    for (const Joint& j : m.joints) {
+      if (!finite(j.placement.matrix()) || !finite(j.axis) || !std::isfinite(j.armature))
+        return prefix + "placement, axis or armature of joint '" + j.name + "'";
+    }
+    if (!finite(m.gravity)) return prefix + "gravity";
+    if (!finite(m.payloadOffset)) return prefix + "payload offset";
+  }
+  const std::pair<const char*, const Eigen::MatrixXd*> matrices[] = {
+      {"W1", &p.W1}, {"W2", &p.W2}, {"R", &p.R}, {"Wp", &p.Wp}, {"Wv", &p.Wv}};
+  for (const auto& [name, matrix] : matrices)
+    if (!finite(*matrix)) return prefix + "weight " + name;
+  if (!finite(p.stallTorque)) return prefix + "motor stall torque";
+  if (!finite(p.noLoadSpeed)) return prefix + "motor no-load speed";
+  if (!finite(p.q0) || !finite(p.qf) || !finite(p.qd0) || !finite(p.qdf)) return prefix + "task endpoints";
+  if (!std::isfinite(p.tf)) return prefix + "tf";
+  if (!std::isfinite(p.mp)) return prefix + "payload mass mp";
+  if (!std::isfinite(p.torqueScale) || !std::isfinite(p.speedScale) || !std::isfinite(p.gravityScale))
+    return prefix + "continuation scales";
+  return {};
 }
 
 OptimalControlProblem blendProblems(const OptimalControlProblem& a, const OptimalControlProblem& b,
@@ -282,6 +332,8 @@ OptimalControlProblem blendProblems(const OptimalControlProblem& a, const Optima
 OcpResult solveOcp(const OptimalControlProblem& problem, const OcpSolveOptions& options,
                    const OcpResult* warm) {
   Attempts attempts(options);
+  if (std::string why = nonFiniteValue(problem); !why.empty())
+    return attempts.refuse(problem, std::move(why));
   OcpResult last;
   Eigen::VectorXd t;
   Eigen::MatrixXd y;
@@ -339,6 +391,7 @@ OcpResult solveOcp(const OptimalControlProblem& problem, const OcpSolveOptions& 
 OcpResult solveFrom(const OcpResult& from, const OptimalControlProblem& target,
                     const OcpSolveOptions& options) {
   Attempts attempts(options);
+  if (std::string why = nonFiniteValue(target); !why.empty()) return attempts.refuse(target, std::move(why));
   Eigen::VectorXd t;
   Eigen::MatrixXd y;
   warmGuess(from, target, HamiltonianSystem(target).costateScale(), t, y);

@@ -58,6 +58,12 @@ OcpResult solveOcp(const OptimalControlProblem& problem, const OcpSolveOptions& 
 OcpResult solveFrom(const OcpResult& from, const OptimalControlProblem& target,
                     const OcpSolveOptions& options);
 
+// "" when every number of the problem is finite (model masses, centres of mass, inertias,
+// joint placements and axes, gravity; motors, endpoints, tf, weights, mp, scales); else
+// what is not, e.g. "non-finite value in the problem: mass of link 'link2' (body 2)".
+// solveOcp and solveFrom end at once with BvpStatus::NonFinite and this reason.
+std::string nonFiniteValue(const OptimalControlProblem& problem);
+
 // (1 − θ)·a + θ·b of every numeric setting; the formulation and model are b's.
 OptimalControlProblem blendProblems(const OptimalControlProblem& a, const OptimalControlProblem& b,
                                     double theta);
