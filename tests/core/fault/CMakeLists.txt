@@ -1,0 +1,15 @@
+# Fault tolerance (issue 8, item 3): cancellation latency from every phase, the caps of the
+# project's solver settings, non-finite values. Labels: core, and threads (these tests
+# cancel from a second thread; the tsan preset runs that label).
+add_executable(core_fault_tests test_cancel_latency.cpp test_caps.cpp)
+target_link_libraries(core_fault_tests PRIVATE payload_core GTest::gtest_main payload_warnings)
+target_compile_definitions(core_fault_tests PRIVATE PAYLOAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(core_fault_tests PRIVATE ${PROJECT_SOURCE_DIR})
+gtest_discover_tests(core_fault_tests PROPERTIES LABELS "core;threads" DISCOVERY_TIMEOUT 60)
+# Under a sanitizer everything runs slower (ASan ≈ 2–3×, TSan ≈ 5–15×): the 50 ms
+# cancellation bound and the cap overrun are scaled by this factor there.
+if(PAYLOAD_SANITIZE MATCHES "thread")
+  target_compile_definitions(core_fault_tests PRIVATE PAYLOAD_TIME_FACTOR=10)
+elseif(PAYLOAD_SANITIZE)
+  target_compile_definitions(core_fault_tests PRIVATE PAYLOAD_TIME_FACTOR=4)
+endif()
