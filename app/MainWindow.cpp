@@ -248,6 +248,7 @@ void MainWindow::setSession(ProjectSession session) {
     statusBar()->showMessage(lines.join(QStringLiteral("; ")), 8000);
   }
   requestSolve(false, true);
+  emit sessionChanged();
 }
 
 std::optional<OptimalControlProblem> MainWindow::currentProblem(QString* why) {

@@ -13,6 +13,7 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 class QDockWidget;
@@ -62,6 +63,9 @@ class MainWindow : public QMainWindow {
   // plot: -1 = the whole window; else the index into plots(). Format from the suffix.
   bool exportPlots(const QString& path, int plot = -1);
 
+  // Replaces the open project as opening a file does (Autosave's restore uses it).
+  void adoptSession(ProjectSession session) { setSession(std::move(session)); }
+
   void solveNow();  // re-solve the panel's settings at once
   void findMaxPayload();
   void cancelSearch();
@@ -101,6 +105,8 @@ class MainWindow : public QMainWindow {
   void solveFailed(payload::widgets::ResultPtr result);
   void searchFinished(payload::widgets::SearchKind kind, payload::widgets::SearchResultPtr result);
   void directLimitFinished(bool ok, double mpLimit);  // kg; the overlay is on the plots when ok
+  void projectSaved(const QString& path);  // after a successful save
+  void sessionChanged();                   // another project (file, URDF, recovery) is open
 
  protected:
   void closeEvent(QCloseEvent* event) override;

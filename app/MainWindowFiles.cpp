@@ -1,6 +1,8 @@
 // MainWindow: menus and the file operations (open, save, recent files, CSV and plot export).
 #include "app/MainWindow.hpp"
 
+#include "app/AtomicExport.hpp"
+
 #include "core/io/AtomicFile.hpp"
 #include "core/io/TrajectoryCsv.hpp"
 #include "widgets/MotorDialog.hpp"
@@ -11,6 +13,7 @@
 
 #include <QApplication>
 #include <QCloseEvent>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenuBar>
@@ -156,6 +159,7 @@ bool MainWindow::saveProjectTo(const QString& path) {
   addRecent(path);
   updateTitle();
   statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+  emit projectSaved(path);
   return true;
 }
 
@@ -184,26 +188,28 @@ bool MainWindow::exportPlots(const QString& path, int plot) {
     showError(tr("Export plots: the file name must end in .png, .svg or .pdf (got '%1')").arg(path));
     return false;
   }
+  // Rendered to a temporary file beside the target, then renamed over it (atomic).
+  const QString out = temporaryBeside(path);
   bool ok = true;
   if (plot >= 0) {
     const auto all = plots();
     if (plot >= static_cast<int>(all.size())) return false;
     QwtPlotRenderer renderer;
     renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
-    renderer.renderDocument(all[static_cast<size_t>(plot)], path, suffix, QSizeF(200, 140), 150);
-    ok = QFileInfo::exists(path);
+    renderer.renderDocument(all[static_cast<size_t>(plot)], out, suffix, QSizeF(200, 140), 150);
+    ok = QFileInfo::exists(out);
   } else if (suffix == "png") {
-    ok = grab().save(path, "PNG");
+    ok = grab().save(out, "PNG");
   } else if (suffix == "svg") {
     QSvgGenerator svg;
-    svg.setFileName(path);
+    svg.setFileName(out);
     svg.setSize(size());
     svg.setViewBox(rect());
     svg.setTitle(windowTitle());
     QPainter painter(&svg);
     render(&painter);
   } else {
-    QPdfWriter pdf(path);
+    QPdfWriter pdf(out);
     pdf.setPageSize(QPageSize(QSizeF(size()) * 0.3, QPageSize::Millimeter));
     pdf.setResolution(96);
     QPainter painter(&pdf);
@@ -212,8 +218,13 @@ bool MainWindow::exportPlots(const QString& path, int plot) {
     painter.scale(scale, scale);
     render(&painter);
   }
+  QString why;
+  if (ok)
+    ok = replaceWithTemporary(out, path, &why);
+  else
+    QFile::remove(out);
   if (!ok)
-    showError(tr("Could not export %1").arg(path));
+    showError(why.isEmpty() ? tr("Could not export %1").arg(path) : why);
   else
     statusBar()->showMessage(tr("Wrote %1").arg(path), 5000);
   return ok;

@@ -1,6 +1,7 @@
 // payload-studio: the desktop application.
 //   payload-studio [PROJECT.json] [--find-max-payload] [--pin-w2 A,B,...] [--time T] [--fail-mp MP]
 // The options open the window in a given state (used for the screenshots in docs/).
+#include "app/Autosave.hpp"
 #include "app/MainWindow.hpp"
 #include "widgets/ParameterPanel.hpp"
 #include "widgets/ValueControls.hpp"
@@ -37,6 +38,8 @@ int main(int argc, char** argv) {
 
   payload::app::MainWindow window;
   if (!parser.positionalArguments().isEmpty()) window.openProject(parser.positionalArguments().first());
+  // Unsaved edits go to a recovery file; a recovery left by a killed run is offered (docs/gui.md).
+  new payload::app::Autosave(&window);
   if (parser.isSet(time))
     window.timeScrubber()->setValue(
         static_cast<int>(parser.value(time).toDouble() * window.timeScrubber()->maximum()));
