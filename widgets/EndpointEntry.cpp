@@ -24,23 +24,25 @@ EndpointEntry::EndpointEntry(PlanarArm arm, QWidget* parent) : QWidget(parent), 
   const QString v = arm_.xz ? QStringLiteral("z") : QStringLiteral("v");
   grid->addWidget(new QLabel(tr("%1 (m)").arg(u)), 0, 1);
   grid->addWidget(new QLabel(tr("%1 (m)").arg(v)), 0, 2);
+  grid->addWidget(new QLabel(tr("elbow")), 0, 3);
   const bool twoLinks = arm_.dof() == 2;
   for (int end = 0; end < 2; ++end) {
-    grid->addWidget(new QLabel(end == Start ? tr("start point") : tr("end point")), end + 1, 0);
+    grid->addWidget(new QLabel(end == Start ? tr("start") : tr("end")), end + 1, 0);
     x_[end] = new QLineEdit;
     z_[end] = new QLineEdit;
     x_[end]->setObjectName(QStringLiteral("endpoint_%1_x").arg(end));
     z_[end]->setObjectName(QStringLiteral("endpoint_%1_z").arg(end));
     elbow_[end] = new QComboBox;
-    elbow_[end]->addItem(tr("elbow up"), static_cast<int>(Elbow::Up));
-    elbow_[end]->addItem(tr("elbow down"), static_cast<int>(Elbow::Down));
+    elbow_[end]->addItem(tr("up"), static_cast<int>(Elbow::Up));
+    elbow_[end]->addItem(tr("down"), static_cast<int>(Elbow::Down));
     elbow_[end]->setEnabled(twoLinks);
     elbow_[end]->setToolTip(twoLinks ? tr("Which of the two solutions: the elbow above or below the other")
                                      : tr("%1 links: solved by damped least squares from the current "
                                           "angles; the elbow choice is for two-link arms")
                                            .arg(arm_.dof()));
     for (QLineEdit* e : {x_[end], z_[end]}) {
-      e->setMaximumWidth(80);
+      e->setMinimumWidth(64);
+      e->setMaximumWidth(90);
       e->setToolTip(tr("Payload point %1 in the arm's plane (m), solved for the joint angles on Enter; "
                        "the arm reaches %2–%3 m from the shoulder")
                         .arg(end == Start ? tr("at t = 0") : tr("at tf"))
@@ -65,8 +67,8 @@ void EndpointEntry::showConfiguration(int end, const Eigen::VectorXd& q) {
   if (q.size() != arm_.dof()) return;
   q_[end] = q;
   const Eigen::Vector2d p = arm_.tip(q);
-  x_[end]->setText(QLocale::c().toString(p.x(), 'f', 4));
-  z_[end]->setText(QLocale::c().toString(p.y(), 'f', 4));
+  x_[end]->setText(QLocale::c().toString(p.x(), 'f', 3));
+  z_[end]->setText(QLocale::c().toString(p.y(), 'f', 3));
   clearMarks(end);
   if (arm_.dof() != 2) return;
   // Which elbow this configuration has: the solution of its own point nearest to it.

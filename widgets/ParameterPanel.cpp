@@ -120,7 +120,12 @@ void ParameterPanel::setProject(const Project& project, const RobotModel& model)
   if (auto planar = planarArmOf(model)) {
     endpoints_ = new EndpointEntry(std::move(*planar));
     endpoints_->setObjectName(QStringLiteral("endpointEntry"));
-    tf->addRow(tr("End effector"), endpoints_);
+    auto* title = new QLabel(tr("End-effector points (inverse kinematics)"));
+    title->setToolTip(
+        tr("Enter where the payload starts and ends in the arm's plane; q0 and qf are "
+           "solved from them (press Enter). Two links: closed form with the elbow choice"));
+    tf->addRow(title);
+    tf->addRow(endpoints_);
     connect(endpoints_, &EndpointEntry::pointSolved, this, [this](int end, const Eigen::VectorXd& q) {
       for (int i = 0; i < q.size(); ++i) {
         const double degrees = q(i) * kDeg;
