@@ -5,6 +5,7 @@ target_sources(payload_core PRIVATE
   Rnea.cpp
   Crba.cpp
   DerivativeEngine.cpp
+  RneaAdjoint.cpp
   DynamicsWorkspace.cpp
   ForwardDynamics.cpp
   Energy.cpp

@@ -2,6 +2,7 @@
 
 #include "core/dynamics/Crba.hpp"
 #include "core/dynamics/Rnea.hpp"
+#include "core/dynamics/RneaAdjoint.hpp"
 #include "core/dynamics/WorkspaceImpl.hpp"
 
 #include <stdexcept>
@@ -64,7 +65,7 @@ void inverseMassMatrix(Impl& w, Eigen::MatrixXd& Z) {
 // ∂q̈/∂[q; q̇] at fixed U = −D⁻¹ ∂τ/∂[q; q̇] at fixed q̈ (differentiate RNEA(q, q̇, q̈(q, q̇)) = U).
 void accelerationJacobian(const RobotModel& model, Impl& w, const Eigen::VectorXd& q,
                           const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, double mp) {
-  w.engine->rneaJacobian(model, q, qd, qdd, mp, model.gravity, w.dtau_dX);
+  rneaJacobianReverse(model, w.data, w.adjoint, q, qd, qdd, mp, model.gravity, w.dtau_dX);
   w.dqdd_dX = w.dtau_dX;
   w.llt.solveInPlace(w.dqdd_dX);
   w.dqdd_dX *= -1.0;
@@ -187,10 +188,28 @@ void costateTerms(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::V
   w.engine->costateHessian(model, q, qd, out.qdd, w.dqdd_dX, w.mu, mp, w.H);
   out.dg_dX = -w.H;
   // ∂(D⁻¹ λ2)/∂q = −D⁻¹ ∂(D(q) μ)/∂q, with D(q) μ = RNEA(q, 0, μ) without gravity.
-  w.engine->rneaJacobian(model, q, w.zero, w.mu, mp, Eigen::Vector3d::Zero(), w.dDmu_dX);
+  rneaJacobianReverse(model, w.data, w.adjoint, q, w.zero, w.mu, mp, Eigen::Vector3d::Zero(), w.dDmu_dX);
   out.dZlambda_dq = w.dDmu_dX.leftCols(n);
   w.llt.solveInPlace(out.dZlambda_dq);
   out.dZlambda_dq *= -1.0;
+}
+
+void costateGradient(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+                     const Eigen::VectorXd& qd, const Eigen::VectorXd& U, const Eigen::VectorXd& lambda2,
+                     double mp, Eigen::VectorXd& qdd, Eigen::VectorXd& g) {
+  Impl& w = ws.impl();
+  const int n = w.n;
+  checkStateSizes("costateGradient", w, q, qd);
+  requireSize(U, n, "costateGradient", "U");
+  requireSize(lambda2, n, "costateGradient", "lambda2");
+  factorMassMatrix(model, w, q, mp);
+  computeBias(model, w, q, qd, mp);
+  solveAcceleration(w, U, qdd);  // Eq. 5–6
+  // Eq. 20: (∂q̈/∂X)ᵀ λ2 = −(∂τ/∂X)ᵀ μ at fixed q̈, μ = D⁻¹ λ2.
+  w.mu = lambda2;
+  w.llt.solveInPlace(w.mu);
+  rneaGradient(model, w.data, w.adjoint, q, qd, qdd, mp, model.gravity, w.mu, g);
+  g *= -1.0;
 }
 
 }  // namespace payload

@@ -64,4 +64,11 @@ void costateTerms(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::V
                   const Eigen::VectorXd& qd, const Eigen::VectorXd& U, const Eigen::VectorXd& lambda2,
                   double mp, CostateTerms& out, bool secondOrder = true);
 
+// Only q̈ and g = (∂q̈/∂X)ᵀ λ2 (2n), what the state and costate equations need when no
+// Jacobian is asked for: g by one reverse sweep (RneaAdjoint.hpp) instead of forward-mode
+// AD. The same numbers as costateTerms' qdd and g, to round-off.
+void costateGradient(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+                     const Eigen::VectorXd& qd, const Eigen::VectorXd& U, const Eigen::VectorXd& lambda2,
+                     double mp, Eigen::VectorXd& qdd, Eigen::VectorXd& g);
+
 }  // namespace payload

@@ -4,6 +4,7 @@
 
 #include "core/dynamics/DerivativeEngine.hpp"
 #include "core/dynamics/DynamicsWorkspace.hpp"
+#include "core/dynamics/RneaAdjoint.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -24,7 +25,8 @@ struct DynamicsWorkspace::Impl {
         dqdd_dX(n, 2 * n),
         dDmu_dX(n, 2 * n),
         H(2 * n, 2 * n),
-        engine(DerivativeEngine::create(model)) {
+        engine(DerivativeEngine::create(model)),
+        adjoint(n) {
     for (Key* key : {&massKey, &biasKey}) {
       key->q.resize(n);
       key->qd.resize(n);
@@ -43,6 +45,7 @@ struct DynamicsWorkspace::Impl {
   Eigen::MatrixXd dDmu_dX;  // ∂(D(q) μ)/∂[q; q̇], μ fixed
   Eigen::MatrixXd H;        // 2n×2n
   std::unique_ptr<DerivativeEngine> engine;
+  RneaAdjointData adjoint;  // scratch of costateGradient's reverse sweep
 
   // The arguments llt and bias were last computed for: a call with the same model, q, q̇
   // and mp (bit for bit) reuses them, so a control law followed by the costate terms at

@@ -67,7 +67,12 @@ void HamiltonianSystem::evaluate(double, const Eigen::VectorXd& y, Eigen::Vector
   nu2_ = y.segment(3 * n, n);
   computeControl(q_, qd_, nu2_);
   CostateTerms& c = *terms_;
-  costateTerms(*model_, *workspace_, q_, qd_, U_, nu2_, problem_.mp, c, J != nullptr);
+  if (J) {
+    costateTerms(*model_, *workspace_, q_, qd_, U_, nu2_, problem_.mp, c, true);
+  } else {
+    // No Jacobian asked for: q̈ and the Eq. 20 gradient only, by one reverse sweep.
+    costateGradient(*model_, *workspace_, q_, qd_, U_, nu2_, problem_.mp, c.qdd, c.g);
+  }
 
   // Eq. 19: Ẋ1 = X2, Ẋ2 = N + Z U.
   f.resize(4 * n);

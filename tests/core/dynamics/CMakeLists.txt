@@ -5,6 +5,7 @@ payload_add_gtest(core_dynamics_tests core
   test_derivatives.cpp
   test_energy.cpp
   test_factorisation_reuse.cpp
+  test_rnea_adjoint.cpp
 )
 
 # orocos-kdl as an independent peer (test-only dependency, never linked into payload_core).

@@ -1,0 +1,167 @@
+#include "core/dynamics/RneaAdjoint.hpp"
+
+#include "core/dynamics/Rnea.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace payload {
+
+RneaAdjointData::RneaAdjointData(int n)
+    : forceBar(static_cast<std::size_t>(n)),
+      momentBar(static_cast<std::size_t>(n)),
+      positionBar(static_cast<std::size_t>(n)),
+      rotationBar(static_cast<std::size_t>(n)),
+      unit(Eigen::VectorXd::Zero(n)) {}
+
+// Notation: x̄ = ∂ψ/∂x. For a triple product, c̄·(a × b) = a·(b × c̄) = b·(c̄ × a) gives
+// ā += b × c̄ and b̄ += c̄ × a; for y = Rᵀx, x̄ += R ȳ and R̄ += x ȳᵀ; for y = R x, x̄ += Rᵀȳ
+// and R̄ += ȳ xᵀ.
+namespace {
+
+// The reverse sweep for one μ, after rnea at (q, q̇, q̈) filled `data`; writes grad (2n).
+template <class Grad>
+void adjointSweep(const DynamicsData<double>& data, RneaAdjointData& adj, const Eigen::VectorXd& q,
+                  const Eigen::VectorXd& qd, double mp, const Eigen::Vector3d& gravity,
+                  const Eigen::VectorXd& mu, Grad&& grad) {
+  using Eigen::Matrix3d;
+  using Eigen::Vector3d;
+  const int n = data.dof();
+  const auto& joints = data.chain.joints;
+
+  // 1. The backward pass reversed (root to tip): τ_i = axis·N_i (revolute) or axis·F_i
+  //    (prismatic), then F_{i−1} += R_i F_i and N_{i−1} += R_i N_i + p_i × (R_i F_i), with
+  //    F_i, N_i the accumulated (transmitted) values.
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const JointConstants& jc = joints[k];
+    Vector3d Fbar = Vector3d::Zero(), Nbar = Vector3d::Zero();
+    (jc.prismatic ? Fbar : Nbar) = mu(i) * jc.axis;
+    adj.rotationBar[k].setZero();
+    adj.positionBar[k].setZero();
+    if (i > 0) {
+      const Matrix3d& R = data.Rrel[k];
+      const Vector3d& p = jc.prismatic ? data.prel[k] : jc.p0;
+      const Vector3d& FbarParent = adj.forceBar[k - 1];
+      const Vector3d& NbarParent = adj.momentBar[k - 1];
+      const Vector3d f = R * data.force[k];                  // N, parent frame
+      const Vector3d fbar = FbarParent + NbarParent.cross(p);  // F_{i−1} += f; N_{i−1} += p × f
+      Fbar += R.transpose() * fbar;
+      Nbar += R.transpose() * NbarParent;
+      adj.rotationBar[k] += fbar * data.force[k].transpose() + NbarParent * data.moment[k].transpose();
+      adj.positionBar[k] += f.cross(NbarParent);
+    }
+    adj.forceBar[k] = Fbar;
+    adj.momentBar[k] = Nbar;
+  }
+
+  // 2. The forward pass reversed (tip to root). wbar, albar, abar arrive from body i + 1,
+  //    where body i's ω, α, a were wPrev, alPrev, aPrev.
+  Vector3d wbarNext = Vector3d::Zero(), albarNext = Vector3d::Zero(), abarNext = Vector3d::Zero();
+  for (int i = n - 1; i >= 0; --i) {
+    const auto k = static_cast<std::size_t>(i);
+    const JointConstants& jc = joints[k];
+    const BodyConstants b = data.chain.body(i, mp);
+    const Vector3d& w = data.omega[k];
+    const Vector3d& Fbar = adj.forceBar[k];
+    const Vector3d& Nbar = adj.momentBar[k];
+    Vector3d wbar = wbarNext, albar = albarNext, abar = abarNext;
+    // F = m a + α × h + ω × (ω × h)
+    abar += b.m * Fbar;
+    albar += b.h.cross(Fbar);
+    const Vector3d u = w.cross(b.h);
+    const Vector3d ubar = Fbar.cross(w);
+    wbar += u.cross(Fbar) + b.h.cross(ubar);
+    // N = Io α + ω × (Io ω) + h × a
+    albar += b.Io.transpose() * Nbar;
+    const Vector3d v = b.Io * w;
+    wbar += v.cross(Nbar) + b.Io.transpose() * Nbar.cross(w);
+    abar += Nbar.cross(b.h);
+
+    // Joint terms, with wR = Rᵀ wPrev, sqd = axis·q̇_i.
+    const Matrix3d& R = data.Rrel[k];
+    const Vector3d wPrev = i > 0 ? data.omega[k - 1] : Vector3d::Zero();
+    const Vector3d alPrev = i > 0 ? data.alpha[k - 1] : Vector3d::Zero();
+    const Vector3d aPrev = i > 0 ? data.accel[k - 1] : Vector3d(-gravity);
+    const Vector3d wR = R.transpose() * wPrev;
+    const Vector3d sqd = jc.axis * qd(i);
+    Vector3d wRbar, alRbar, aRbar;
+    if (jc.prismatic) {
+      // a = Rᵀ aO + 2 wR × sqd + axis q̈_i, ω = wR, α = Rᵀ alPrev
+      aRbar = abar;
+      alRbar = albar;
+      wRbar = wbar + 2.0 * sqd.cross(abar);
+      grad(n + i) = 2.0 * jc.axis.dot(abar.cross(wR));
+    } else {
+      // ω = wR + sqd, α = Rᵀ alPrev + wR × sqd + axis q̈_i, a = Rᵀ aO
+      wRbar = wbar + sqd.cross(albar);
+      alRbar = albar;
+      aRbar = abar;
+      grad(n + i) = jc.axis.dot(wbar + albar.cross(wR));
+    }
+    // aO = aPrev + alPrev × p + wPrev × (wPrev × p), the origin's acceleration (parent frame)
+    const Vector3d& p = jc.prismatic ? data.prel[k] : jc.p0;
+    const Vector3d z = wPrev.cross(p);
+    const Vector3d aO = aPrev + alPrev.cross(p) + wPrev.cross(z);
+    Matrix3d& Rbar = adj.rotationBar[k];
+    Rbar += wPrev * wRbar.transpose() + alPrev * alRbar.transpose() + aO * aRbar.transpose();
+    Vector3d wPrevBar = R * wRbar;
+    Vector3d alPrevBar = R * alRbar;
+    const Vector3d aObar = R * aRbar;
+    alPrevBar += p.cross(aObar);
+    Vector3d pbar = adj.positionBar[k] + aObar.cross(alPrev);
+    wPrevBar += z.cross(aObar);
+    const Vector3d zbar = aObar.cross(wPrev);
+    wPrevBar += p.cross(zbar);
+    pbar += zbar.cross(wPrev);
+
+    // q_i: R(q) = A0 + sin q·A1 + (1 − cos q)·A2 (revolute); p(q) = p0 + q·pAxis (prismatic).
+    if (jc.prismatic) {
+      grad(i) = jc.pAxis.dot(pbar);
+    } else {
+      const double s = std::sin(q(i)), c = std::cos(q(i));
+      grad(i) = Rbar.cwiseProduct(c * jc.A1 + s * jc.A2).sum();
+    }
+    wbarNext = wPrevBar;
+    albarNext = alPrevBar;
+    abarNext = aObar;  // aPrev enters aO with unit weight
+  }
+}
+
+void checkSizes(const DynamicsData<double>& data, const RneaAdjointData& adj, const Eigen::VectorXd& q,
+                const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
+  const int n = data.dof();
+  if (q.size() != n || qd.size() != n || qdd.size() != n || static_cast<int>(adj.forceBar.size()) != n)
+    throw std::invalid_argument("rnea adjoint: q, qd, qdd and the adjoint data must have one entry per joint");
+}
+
+}  // namespace
+
+double rneaGradient(const RobotModel& model, DynamicsData<double>& data, RneaAdjointData& adj,
+                    const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, double mp,
+                    const Eigen::Vector3d& gravity, const Eigen::VectorXd& mu, Eigen::VectorXd& grad) {
+  checkSizes(data, adj, q, qd, qdd);
+  const int n = data.dof();
+  if (mu.size() != n) throw std::invalid_argument("rneaGradient: mu must have one entry per joint");
+  rnea<double>(model, data, q, qd, qdd, mp, gravity);
+  if (grad.size() != 2 * n) grad.resize(2 * n);
+  adjointSweep(data, adj, q, qd, mp, gravity, mu, grad);
+  return mu.dot(data.tau);
+}
+
+void rneaJacobianReverse(const RobotModel& model, DynamicsData<double>& data, RneaAdjointData& adj,
+                         const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                         double mp, const Eigen::Vector3d& gravity, Eigen::MatrixXd& dtau_dX) {
+  checkSizes(data, adj, q, qd, qdd);
+  const int n = data.dof();
+  rnea<double>(model, data, q, qd, qdd, mp, gravity);
+  if (dtau_dX.rows() != n || dtau_dX.cols() != 2 * n) dtau_dX.resize(n, 2 * n);
+  Eigen::VectorXd& unit = adj.unit;
+  for (int i = 0; i < n; ++i) {
+    unit.setZero();
+    unit(i) = 1.0;  // row i: the gradient of τ_i
+    adjointSweep(data, adj, q, qd, mp, gravity, unit, dtau_dX.row(i).transpose());
+  }
+}
+
+}  // namespace payload

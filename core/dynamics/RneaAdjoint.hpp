@@ -1,0 +1,36 @@
+#pragma once
+
+// The gradient of ψ = μᵀ τ(q, q̇, q̈) with respect to X = [q; q̇] at fixed q̈ and μ, by one
+// reverse (adjoint) sweep through the Newton–Euler recursion (Rnea.hxx, double only): the
+// cost of about three RNEA passes whatever the number of joints, where forward-mode AD
+// costs 2n directions. It is what the costate equations need at every evaluation that asks
+// for no Jacobian: (∂q̈/∂X)ᵀ λ2 = −(∂τ/∂X)ᵀ D⁻¹ λ2 = −∇ψ with μ = D⁻¹ λ2 (Eq. 20).
+
+#include "core/dynamics/DynamicsData.hpp"
+
+#include <vector>
+
+namespace payload {
+
+// Adjoint scratch space for one chain (sized once, reused: no allocation per call).
+struct RneaAdjointData {
+  explicit RneaAdjointData(int n);
+  std::vector<Eigen::Vector3d> forceBar, momentBar;  // adjoints of the transmitted F_i, N_i
+  std::vector<Eigen::Vector3d> positionBar;          // of p_i (body origin in the parent)
+  std::vector<Eigen::Matrix3d> rotationBar;          // of R_i (parent ← body)
+  Eigen::VectorXd unit;                              // e_i for rneaJacobianReverse
+};
+
+// grad (2n) = [∂ψ/∂q; ∂ψ/∂q̇], ψ = μᵀ τ for the chain with payload mp (kg) under `gravity`
+// (m/s², world); returns ψ. Runs rnea on `data` first (its quantities are the sweep's).
+double rneaGradient(const RobotModel& model, DynamicsData<double>& data, RneaAdjointData& adjoint,
+                    const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, double mp,
+                    const Eigen::Vector3d& gravity, const Eigen::VectorXd& mu, Eigen::VectorXd& grad);
+
+// The whole ∂τ/∂[q; q̇] (n × 2n) at fixed q̈: one RNEA pass, then one reverse sweep per row
+// (row i is the gradient of τ_i). The same numbers as forward-mode AD, to round-off.
+void rneaJacobianReverse(const RobotModel& model, DynamicsData<double>& data, RneaAdjointData& adjoint,
+                         const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                         double mp, const Eigen::Vector3d& gravity, Eigen::MatrixXd& dtau_dX);
+
+}  // namespace payload
