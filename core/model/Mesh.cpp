@@ -1,5 +1,7 @@
 #include "core/model/Mesh.hpp"
 
+#include "core/model/MeshDae.hpp"
+#include "core/model/MeshStl.hpp"
 #include "core/model/UrdfLoader.hpp"
 
 #include <assimp/postprocess.h>
@@ -13,6 +15,8 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <sstream>
+#include <string_view>
 
 namespace payload {
 
@@ -216,6 +220,12 @@ TriangleMesh meshFromScene(const aiScene* scene, const Assimp::Importer& importe
     const auto offset = static_cast<std::uint32_t>(mesh.vertices.size());
     for (unsigned v = 0; v < part->mNumVertices; ++v) {
       const aiVector3D& p = part->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        setError(error, "mesh has a non-finite vertex");
+        mesh.vertices.clear();
+        mesh.triangles.clear();
+        return mesh;
+      }
       mesh.vertices.emplace_back(p.x * s.x(), p.y * s.y(), p.z * s.z());
     }
     for (unsigned f = 0; f < part->mNumFaces; ++f) {
@@ -231,6 +241,33 @@ TriangleMesh meshFromScene(const aiScene* scene, const Assimp::Importer& importe
       mesh.triangles.push_back(
           {offset + face.mIndices[0], offset + face.mIndices[1], offset + face.mIndices[2]});
     }
+  }
+  weldVertices(mesh);
+  if (mesh.triangles.empty()) {
+    setError(error, "mesh has no triangles");
+    mesh.vertices.clear();
+  }
+  return mesh;
+}
+
+// One Assimp importer per thread, reused: constructing one registers every importer and
+// post-processing step Assimp has (most of the time of a small mesh).
+Assimp::Importer& threadImporter() {
+  thread_local Assimp::Importer importer;
+  return importer;
+}
+
+// STL through our own reader (core/model/MeshStl.hpp), welded like the Assimp path.
+TriangleMesh stlMesh(std::string_view bytes, const std::string& source, const Eigen::Vector3d& scale,
+                     std::string* error, std::size_t vertexCap) {
+  TriangleMesh mesh;
+  mesh.source = source;
+  std::string problem;
+  if (!parseStl(bytes, scale.cast<float>(), vertexCap, mesh, problem)) {
+    setError(error, problem);
+    mesh.vertices.clear();
+    mesh.triangles.clear();
+    return mesh;
   }
   weldVertices(mesh);
   if (mesh.triangles.empty()) {
@@ -271,11 +308,31 @@ TriangleMesh readMeshFile(const std::string& path, const Eigen::Vector3d& scale,
       setError(error, vertexCapText(n, vertexCap) + " (binary STL header)");
       return refused;
     }
+    std::ostringstream bytes;
+    in.clear();
+    in.seekg(0);
+    bytes << in.rdbuf();
+    if (!in) {
+      setError(error, "cannot read mesh: read error");
+      return refused;
+    }
+    return stlMesh(bytes.str(), path, scale, error, vertexCap);
   }
-  Assimp::Importer importer;
+  if (format == "dae") {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (const std::string problem = daeProblem(text.str()); !problem.empty()) {
+      setError(error, problem);
+      return refused;
+    }
+  }
+  Assimp::Importer& importer = threadImporter();
   // Flatten the node hierarchy into the vertices (DAE files place meshes by nodes).
   const aiScene* scene = importer.ReadFile(path, kImportFlags);
-  return meshFromScene(scene, importer, path, scale, error, vertexCap);
+  TriangleMesh mesh = meshFromScene(scene, importer, path, scale, error, vertexCap);
+  importer.FreeScene();
+  return mesh;
 }
 
 TriangleMesh readMeshBuffer(const std::string& bytes, const std::string& extension,
@@ -296,17 +353,19 @@ TriangleMesh readMeshBuffer(const std::string& bytes, const std::string& extensi
     setError(error, "cannot read mesh: no data");
     return refused;
   }
-  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-  if (format == "stl" && bytes.size() >= 84) {
-    if (const std::uint64_t n = binaryStlVertices(bytes.size(), data + 80); n > vertexCap) {
-      setError(error, vertexCapText(n, vertexCap) + " (binary STL header)");
+  if (format == "stl") return stlMesh(bytes, refused.source, scale, error, vertexCap);
+  if (format == "dae") {
+    if (const std::string problem = daeProblem(bytes); !problem.empty()) {
+      setError(error, problem);
       return refused;
     }
   }
-  Assimp::Importer importer;
+  Assimp::Importer& importer = threadImporter();
   const aiScene* scene =
       importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, format.c_str());
-  return meshFromScene(scene, importer, refused.source, scale, error, vertexCap);
+  TriangleMesh mesh = meshFromScene(scene, importer, refused.source, scale, error, vertexCap);
+  importer.FreeScene();
+  return mesh;
 }
 
 std::vector<LinkVisual> loadVisuals(const std::string& urdfPath, const RobotModel& model,

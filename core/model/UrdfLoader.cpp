@@ -3,6 +3,7 @@
 #include "core/io/InputLimits.hpp"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 #include <Eigen/Eigenvalues>
@@ -15,6 +16,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <vector>
 
 namespace payload {
 
@@ -40,6 +42,69 @@ std::mutex& parseMutex() {
   return mutex;
 }
 
+// urdfdom links a link to its children by shared_ptr: a URDF whose joints close a loop (a link
+// its own ancestor) is a reference cycle that would leak the whole model. Every parsed model
+// has its child links cleared before it is released.
+void breakLinkCycles(urdf::ModelInterface& model) {
+  for (auto& [name, link] : model.links_)
+    if (link) link->child_links.clear();
+}
+
+class CycleBreaker {
+ public:
+  explicit CycleBreaker(urdf::ModelInterface& model) : model_(model) {}
+  ~CycleBreaker() { breakLinkCycles(model_); }
+  CycleBreaker(const CycleBreaker&) = delete;
+  CycleBreaker& operator=(const CycleBreaker&) = delete;
+
+ private:
+  urdf::ModelInterface& model_;
+};
+
+// Before urdfdom sees the text: each link is the child of at most one joint and following
+// parents never comes back to a link. A loop would make urdfdom's link tree a shared_ptr cycle,
+// leaked whichever way its parse ends (found by fuzzing: fuzz_urdf).
+void checkJointsFormATree(const std::string& xml, const std::string& source) {
+  TiXmlDocument document;
+  document.Parse(xml.c_str());
+  const TiXmlElement* robot = document.Error() ? nullptr : document.FirstChildElement("robot");
+  if (!robot) return;                                                   // urdfdom says why
+  std::map<std::string, std::pair<std::string, std::string>> parentOf;  // child link → (parent link, joint)
+  for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint;
+       joint = joint->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = joint->FirstChildElement("parent");
+    const TiXmlElement* child = joint->FirstChildElement("child");
+    const char* parentLink = parent ? parent->Attribute("link") : nullptr;
+    const char* childLink = child ? child->Attribute("link") : nullptr;
+    if (!parentLink || !childLink) continue;  // urdfdom says why
+    const char* name = joint->Attribute("name");
+    const std::string jointName = name ? name : "";
+    const auto [it, inserted] = parentOf.try_emplace(childLink, parentLink, jointName);
+    if (!inserted) {
+      throw ModelError(source + ": link '" + childLink + "' is the child of two joints ('" +
+                       it->second.second + "' and '" + jointName + "'); a URDF must be a tree");
+    }
+  }
+  // Walk up from every link once: 1 = on the current walk, 2 = leads to a root.
+  std::map<std::string, int> state;
+  for (const auto& [start, unused] : parentOf) {
+    std::vector<std::string> walk;
+    std::string link = start;
+    while (state[link] == 0) {
+      state[link] = 1;
+      walk.push_back(link);
+      const auto up = parentOf.find(link);
+      if (up == parentOf.end()) break;
+      link = up->second.first;
+      if (state[link] == 1) {
+        throw ModelError(source + ": link '" + link + "' is its own ancestor: joint '" +
+                         parentOf[link].second + "' closes a loop; a URDF must be a tree");
+      }
+    }
+    for (const auto& visited : walk) state[visited] = 2;
+  }
+}
+
 // The parsed model, or null with `errors` saying why.
 urdf::ModelInterfaceSharedPtr parseCapturing(const std::string& xml, std::string& errors) {
   std::lock_guard<std::mutex> lock(parseMutex());
@@ -58,7 +123,10 @@ urdf::ModelInterfaceSharedPtr parseCapturing(const std::string& xml, std::string
   for (char& c : errors)
     if (c == '\n' || c == '\r') c = ' ';
   while (!errors.empty() && errors.back() == ' ') errors.pop_back();
-  if (!errors.empty()) model.reset();
+  if (!errors.empty() && model) {
+    breakLinkCycles(*model);
+    model.reset();
+  }
   return model;
 }
 
@@ -384,9 +452,11 @@ UrdfChain loadUrdfChainString(const std::string& xml, const UrdfOptions& options
     throw ModelError(sourceName + ": the URDF is " + std::to_string(xml.size()) + " bytes, over the " +
                      byteCapText(kMaxUrdfBytes) + " cap");
   }
+  checkJointsFormATree(xml, sourceName);
   std::string errors;
   const auto urdf = parseCapturing(xml, errors);
   if (!urdf) throw ModelError(sourceName + ": URDF does not parse" + (errors.empty() ? "" : ": " + errors));
+  const CycleBreaker releaseLinks(*urdf);
   if (urdf->links_.size() > kMaxUrdfLinks) {
     throw ModelError(sourceName + ": the URDF has " + std::to_string(urdf->links_.size()) +
                      " links, over the cap of " + std::to_string(kMaxUrdfLinks));

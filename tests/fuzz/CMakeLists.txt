@@ -11,11 +11,13 @@ if(PAYLOAD_FUZZ)
     ${PROJECT_SOURCE_DIR}/core/io/InputLimits.cpp
     ${PROJECT_SOURCE_DIR}/core/io/Project.cpp
     ${PROJECT_SOURCE_DIR}/core/model/Mesh.cpp
+    ${PROJECT_SOURCE_DIR}/core/model/MeshStl.cpp
+    ${PROJECT_SOURCE_DIR}/core/model/MeshDae.cpp
     ${PROJECT_SOURCE_DIR}/core/model/UrdfLoader.cpp)
   target_include_directories(payload_fuzz_core PUBLIC ${PROJECT_SOURCE_DIR})
   target_include_directories(payload_fuzz_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
   target_link_libraries(payload_fuzz_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-    PRIVATE payload_warnings ${urdfdom_LIBRARIES} assimp::assimp)
+    PRIVATE payload_warnings ${urdfdom_LIBRARIES} assimp::assimp ${PAYLOAD_TINYXML})
   set(loaders payload_fuzz_core)
 else()
   set(loaders payload_core)

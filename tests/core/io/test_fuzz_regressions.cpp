@@ -7,9 +7,34 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace {
+
+std::string regression(const std::string& name) {
+  std::ifstream in(std::string(PAYLOAD_SOURCE_DIR) + "/tests/fuzz/regressions/" + name, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_FALSE(text.str().empty()) << name;
+  return text.str();
+}
+
+std::string urdfError(const std::string& xml) {
+  try {
+    (void)payload::loadUrdfString(xml, {}, "loop.urdf");
+  } catch (const payload::ModelError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+const char* kInertial =
+    "<inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" "
+    "izz=\"1\"/></inertial>";
 
 const char* kProject = R"({
   "schema": 1,
@@ -40,6 +65,169 @@ TEST(FuzzRegression, SetOfAWholeGroupMergesIntoIt) {
   EXPECT_EQ(projectError({R"(solver={"bogus":1})"}), "p.json: solver.bogus: unknown key");
   EXPECT_EQ(projectError({R"(task={})"}), "");  // nothing given, nothing changed
   EXPECT_EQ(projectError({"task=3"}), "p.json: task: is a group of keys, not a value (--set)");
+}
+
+// fuzz_urdf (leak): a joint whose parent and child are the same link. urdfdom keeps child
+// links by shared_ptr, so the loop leaked the whole model (LeakSanitizer), and a walk from that
+// link to the root would never end. Now: one ModelError, and the loop is cut before release.
+TEST(FuzzRegression, JointLoopIsAnErrorNotALeakOrAHang) {
+  const std::string selfLoop = std::string("<robot name=\"r\"><link name=\"base\"/><link name=\"a\">") +
+                               kInertial +
+                               "</link><joint name=\"j1\" type=\"continuous\"><parent link=\"base\"/><child "
+                               "link=\"a\"/></joint><link name=\"b\">" +
+                               kInertial +
+                               "</link><joint name=\"j2\" type=\"continuous\"><parent link=\"b\"/><child "
+                               "link=\"b\"/></joint></robot>";
+  EXPECT_NE(urdfError(selfLoop).find("loop.urdf: link 'b' is its own ancestor"), std::string::npos)
+      << urdfError(selfLoop);
+  // Two links each the other's parent, beside a proper root and chain.
+  const std::string twoCycle = std::string("<robot name=\"r\"><link name=\"base\"/><link name=\"a\">") +
+                               kInertial +
+                               "</link><joint name=\"j1\" type=\"continuous\"><parent link=\"base\"/><child "
+                               "link=\"a\"/></joint><link name=\"b\">" +
+                               kInertial + "</link><link name=\"c\">" + kInertial +
+                               "</link><joint name=\"j2\" type=\"continuous\"><parent link=\"b\"/><child "
+                               "link=\"c\"/></joint><joint name=\"j3\" type=\"continuous\"><parent "
+                               "link=\"c\"/><child link=\"b\"/></joint></robot>";
+  const std::string message = urdfError(twoCycle);
+  EXPECT_NE(message.find("is its own ancestor"), std::string::npos) << message;
+  EXPECT_NE(message.find("closes a loop; a URDF must be a tree"), std::string::npos) << message;
+  // The input the fuzzer saved (the PUMA 560 with joint2's child set to its parent link1).
+  EXPECT_NE(urdfError(regression("urdf/leak-self-loop-joint.urdf"))
+                .find("link 'link1' is the child of two joints ('joint1' and 'joint2')"),
+            std::string::npos);
+}
+
+// fuzz_project (crash): a number too large for a double ("schema": 1e33333333333) made
+// nlohmann::json throw out_of_range, not parse_error, from the re-parse that locates the
+// error: an uncaught exception (std::terminate). Now: "not valid JSON" naming the number.
+TEST(FuzzRegression, NumberOverflowIsInvalidJsonNotACrash) {
+  const auto error = [](const std::string& text) {
+    try {
+      (void)payload::loadProjectString(text, "", {}, "p.json");
+    } catch (const payload::ProjectError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error(R"({"schema": 1e400})"),
+            "p.json: not valid JSON: [json.exception.out_of_range.406] number overflow parsing '1e400'");
+  const std::string saved = regression("project/crash-number-overflow.json");
+  EXPECT_EQ(error(saved.substr(0, saved.find("\n%%\n"))).rfind("p.json: not valid JSON: ", 0), 0u);
+  // Through --set the same text is taken as a string, and refused by type.
+  EXPECT_EQ(projectError({"task.tf=1e400"}), "p.json: task.tf: must be a number");
+}
+
+// fuzz_project (crash): a --set key or bare-word value that is not UTF-8 (a motor named
+// "joint\xff") was accepted, and saving the project (projectToJson, the GUI's Save) threw
+// nlohmann::json's type_error 316: an uncaught exception. Now refused where it enters.
+TEST(FuzzRegression, SetTextThatIsNotUtf8IsRefused) {
+  EXPECT_EQ(projectError({"motors.joint\xff={\"stallTorque\":5,\"noLoadSpeed\":2}"}),
+            "p.json: --set: not valid UTF-8 text");
+  EXPECT_EQ(projectError({"name=caf\xc3"}), "p.json: --set: not valid UTF-8 text");       // cut short
+  EXPECT_EQ(projectError({"name=\xc0\xaf"}), "p.json: --set: not valid UTF-8 text");      // overlong
+  EXPECT_EQ(projectError({"name=\xed\xa0\x80"}), "p.json: --set: not valid UTF-8 text");  // surrogate
+  const payload::Project p = payload::loadProjectString(kProject, "", {"name=Café ∆ 𝛌"}, "p.json");
+  EXPECT_EQ(p.name, "Café ∆ 𝛌");
+  EXPECT_EQ(payload::loadProjectString(payload::projectToJson(p), "", {}, "again.json").name, p.name);
+  const std::string saved = regression("project/crash-not-utf8-motor-name.json");
+  const auto split = saved.find("\n%%\n");
+  ASSERT_NE(split, std::string::npos);
+  std::vector<std::string> overrides;
+  std::string rest = saved.substr(split + 4), line;
+  for (std::istringstream lines(rest); std::getline(lines, line);) overrides.push_back(line);
+  try {
+    (void)payload::loadProjectString(saved.substr(0, split), "", overrides, "p.json");
+    ADD_FAILURE() << "accepted";
+  } catch (const payload::ProjectError& error) {
+    EXPECT_STREQ(error.what(), "p.json: --set: not valid UTF-8 text");
+  }
+}
+
+// fuzz_mesh (leak): Assimp 5.2's ASCII STL importer leaks its half-built mesh when a facet is
+// malformed (a line "v3" among the vertices). STL is now read by core/model/MeshStl: an error
+// naming the facet, nothing leaked.
+TEST(FuzzRegression, MalformedAsciiStlIsAnErrorWithoutAssimp) {
+  const std::string saved = regression("mesh/leak-assimp-ascii-stl.stl.txt");
+  const std::string stl = saved.substr(saved.find('\n') + 1);
+  std::string error;
+  const payload::TriangleMesh mesh = payload::readMeshBuffer(stl, "stl", Eigen::Vector3d::Ones(), &error);
+  EXPECT_TRUE(mesh.vertices.empty());
+  EXPECT_EQ(error, "ASCII STL, facet 7: a facet needs at least 3 vertices, has 2");
+  // Well-formed ASCII and binary STL of the same tetrahedron give the same welded mesh.
+  std::string ascii = "solid t\n";
+  const float corners[4][3][3] = {{{0, 0, 0}, {0, 1, 0}, {1, 0, 0}},
+                                  {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}},
+                                  {{0, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                                  {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  std::string binary(80, ' ');
+  const std::uint32_t count = 4;
+  binary.append(reinterpret_cast<const char*>(&count), 4);
+  for (const auto& facet : corners) {
+    ascii += "facet normal 0 0 0 outer loop\n";
+    binary.append(12, '\0');
+    for (const auto& v : facet) {
+      ascii +=
+          "vertex " + std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) + "\n";
+      binary.append(reinterpret_cast<const char*>(v), 12);
+    }
+    ascii += "endloop endfacet\n";
+    binary.append(2, '\0');
+  }
+  ascii += "endsolid t\n";
+  error.clear();
+  const payload::TriangleMesh a = payload::readMeshBuffer(ascii, "stl", Eigen::Vector3d(2, 2, 2), &error);
+  EXPECT_EQ(error, "");
+  const payload::TriangleMesh b = payload::readMeshBuffer(binary, "STL", Eigen::Vector3d(2, 2, 2), &error);
+  EXPECT_EQ(error, "");
+  ASSERT_EQ(a.vertices.size(), 4u);  // 12 corners welded into the 4 points
+  ASSERT_EQ(b.vertices.size(), 4u);
+  EXPECT_EQ(a.triangles.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_TRUE(a.vertices[i].isApprox(b.vertices[i])) << i;
+  EXPECT_FLOAT_EQ(a.vertices[1].maxCoeff() + a.vertices[2].maxCoeff() + a.vertices[3].maxCoeff(), 6.0f);
+  // Non-finite coordinates and a truncated facet are errors, not meshes.
+  EXPECT_TRUE(payload::readMeshBuffer("solid x facet normal 0 0 1 outer loop vertex nan 0 0", "stl",
+                                      Eigen::Vector3d::Ones(), &error)
+                  .vertices.empty());
+  EXPECT_EQ(error, "ASCII STL, facet 1: a vertex needs 3 finite numbers");
+  EXPECT_TRUE(payload::readMeshBuffer("solid x facet normal 0 0 1 outer loop vertex 0 0 0", "stl",
+                                      Eigen::Vector3d::Ones(), &error)
+                  .vertices.empty());
+  EXPECT_EQ(error, "ASCII STL, facet 1: a facet needs at least 3 vertices, has 1");
+}
+
+// fuzz_mesh (leak): Assimp 5.2's Collada importer leaks its node tree when a number list does
+// not parse (<matrix>1 0vertex 0 1 …</matrix>). Such files are refused before Assimp runs.
+TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
+  const std::string saved = regression("mesh/leak-assimp-dae-bad-matrix.dae.txt");
+  const std::string dae = saved.substr(saved.find('\n') + 1);
+  std::string error;
+  EXPECT_TRUE(payload::readMeshBuffer(dae, "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
+  EXPECT_EQ(error, "DAE: <matrix> holds '0vertex', not a finite number");
+  // The corpus tetrahedron it came from (the matrix moves it 0.5 m along x) still loads.
+  const std::string good = regression("../corpus/mesh/tetra.dae.txt");
+  error.clear();
+  const payload::TriangleMesh mesh =
+      payload::readMeshBuffer(good.substr(good.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error);
+  EXPECT_EQ(error, "");
+  ASSERT_EQ(mesh.vertices.size(), 4u);
+  float minX = 1e9f;
+  for (const auto& v : mesh.vertices) minX = std::min(minX, v.x());
+  EXPECT_FLOAT_EQ(minX, 0.5f);
+  EXPECT_EQ(payload::readMeshBuffer("<COLLADA><float_array>1 nan</float_array></COLLADA>", "dae",
+                                    Eigen::Vector3d::Ones(), &error)
+                .vertices.size(),
+            0u);
+  EXPECT_EQ(error, "DAE: <float_array> holds 'nan', not a finite number");
+  // A second leak of the same importer: the scene instanced by the file is not defined.
+  const std::string unresolved = regression("mesh/leak-assimp-dae-unresolved-scene.dae.txt");
+  EXPECT_TRUE(payload::readMeshBuffer(unresolved.substr(unresolved.find('\n') + 1), "dae",
+                                      Eigen::Vector3d::Ones(), &error)
+                  .vertices.empty());
+  EXPECT_EQ(error, "DAE: <instance_visual_scene> refers to '#scene', which is not defined");
+  EXPECT_TRUE(
+      payload::readMeshBuffer("<COLLADA><node>", "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
+  EXPECT_EQ(error.rfind("DAE: not well-formed XML", 0), 0u) << error;
 }
 
 }  // namespace

@@ -173,7 +173,7 @@ TEST_F(InputLimits, MeshOverTheVertexCapInAUrdfIsAWarningNamingFileAndCap) {
   const std::string path = textFile("four.stl", stl);
   std::string error;
   EXPECT_TRUE(payload::readMeshFile(path, Eigen::Vector3d::Ones(), &error, 11).vertices.empty());
-  EXPECT_EQ(error, "mesh has 12 vertices, above the cap of 11");
+  EXPECT_EQ(error, "mesh has more vertices than the cap of 11");
   error.clear();
   EXPECT_EQ(payload::readMeshFile(path, Eigen::Vector3d::Ones(), &error, 12).vertices.size(), 12u) << error;
 }

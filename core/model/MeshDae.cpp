@@ -1,0 +1,80 @@
+#include "core/model/MeshDae.hpp"
+
+#include <tinyxml.h>
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <set>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace payload {
+
+namespace {
+
+// COLLADA 1.4/1.5 elements whose text is a whitespace-separated list of numbers.
+bool holdsNumbers(const char* name) {
+  static const char* const kNames[] = {
+      "float_array", "int_array", "matrix", "translate", "rotate",           "scale", "lookat", "skew",
+      "p",           "v",         "vcount", "h",         "bind_shape_matrix"};
+  for (const char* n : kNames)
+    if (std::strcmp(name, n) == 0) return true;
+  return false;
+}
+
+// Empty when every word of `text` is a finite number.
+std::string badNumber(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    const std::size_t start = i;
+    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (start == i) break;
+    const std::string_view word = text.substr(start, i - start);
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+    if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(value))
+      return std::string(word.substr(0, 40));
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string daeProblem(const std::string& text) {
+  TiXmlDocument document;
+  document.Parse(text.c_str());
+  if (document.Error()) return std::string("DAE: not well-formed XML: ") + document.ErrorDesc();
+  if (!document.FirstChildElement("COLLADA")) return "DAE: no <COLLADA> element";
+  // Depth-first over every element, without recursion: number lists, ids and "#id" references.
+  std::set<std::string> ids;
+  std::vector<std::pair<std::string, std::string>> references;  // (element, id referred to)
+  for (const TiXmlNode* node = document.FirstChild(); node;) {
+    if (const TiXmlElement* element = node->ToElement()) {
+      if (holdsNumbers(element->Value())) {
+        const char* content = element->GetText();
+        if (const std::string bad = badNumber(content ? content : ""); !bad.empty())
+          return std::string("DAE: <") + element->Value() + "> holds '" + bad + "', not a finite number";
+      }
+      if (const char* id = element->Attribute("id")) ids.insert(id);
+      for (const char* attribute : {"url", "source", "target"})
+        if (const char* ref = element->Attribute(attribute); ref && ref[0] == '#')
+          references.emplace_back(element->Value(), ref + 1);
+    }
+    if (node->FirstChild()) {
+      node = node->FirstChild();
+      continue;
+    }
+    while (node && !node->NextSibling()) node = node->Parent();
+    if (node) node = node->NextSibling();
+  }
+  for (const auto& [element, id] : references)
+    if (!ids.count(id))
+      return "DAE: <" + element + "> refers to '#" + id.substr(0, 40) + "', which is not defined";
+  return {};
+}
+
+}  // namespace payload
