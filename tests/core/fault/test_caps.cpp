@@ -61,14 +61,18 @@ TEST_P(OcpCaps, NewtonCapEndsWithIterationCap) {
 }
 
 TEST_P(OcpCaps, WallTimeCapEndsWithTimeCap) {
-  // The hard task (continuation needed) at a tight tolerance takes seconds uncapped.
+  // The six-joint arm on a 2001-node first mesh at tol 1e-7 takes seconds uncapped, by
+  // either method, whichever attempt is running when the cap falls.
   const payload::LoadedProblem loaded =
-      load({"task.tf=1.5", "payload.mp=4", "solver.tol=1e-6", "solver.timeCap=0.25"});
+      load({"solver.initialNodes=2001", "solver.nodeCap=20000", "solver.tol=1e-7", "solver.timeCap=0.25"},
+           "models/puma560/puma560.json");
   const auto start = std::chrono::steady_clock::now();
   const payload::OcpResult r = solve(loaded, GetParam());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.bvp.status, BvpStatus::TimeCap) << r.bvp.message;
-  EXPECT_LE(wall, 0.25 + kOverrun_s);
+  // One sparse LU of a Newton step (48,000 unknowns here) cannot be interrupted: the cap
+  // may overrun by that much (≈ 0.2 s on the loaded 2-core machine).
+  EXPECT_LE(wall, 0.25 + kOverrun_s + 0.3);
   EXPECT_FALSE(r.bvp.message.empty());
 }
 
