@@ -5,6 +5,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <array>
+
 #include <random>
 
 namespace {
@@ -37,12 +39,22 @@ const RobotModel& arm(const std::string& name) {
   return puma;
 }
 
+// Two states a hair apart, alternated, so that no call finds the workspace's factorisation
+// of D(q) from the previous one (it is reused only at a bit-identical state).
+std::array<State, 2> alternatingStates(int n) {
+  std::array<State, 2> s{randomState(n), randomState(n)};
+  s[1].q(0) += 1e-9;
+  return s;
+}
+
 void BM_ForwardDynamics(benchmark::State& st, const std::string& name) {
   const RobotModel& model = arm(name);
   DynamicsWorkspace ws(model);
-  const State s = randomState(model.dof());
+  const std::array<State, 2> states = alternatingStates(model.dof());
+  int k = 0;
   Eigen::VectorXd qdd(model.dof());
   for (auto _ : st) {
+    const State& s = states[static_cast<std::size_t>(k++ & 1)];
     forwardDynamics(model, ws, s.q, s.qd, s.U, 2.0, qdd);
     benchmark::DoNotOptimize(qdd.data());
   }
@@ -51,10 +63,12 @@ void BM_ForwardDynamics(benchmark::State& st, const std::string& name) {
 void BM_ForwardDynamicsDerivatives(benchmark::State& st, const std::string& name) {
   const RobotModel& model = arm(name);
   DynamicsWorkspace ws(model);
-  const State s = randomState(model.dof());
+  const std::array<State, 2> states = alternatingStates(model.dof());
+  int k = 0;
   ForwardDynamicsDerivatives out;
   out.resize(model.dof());
   for (auto _ : st) {
+    const State& s = states[static_cast<std::size_t>(k++ & 1)];
     forwardDynamicsDerivatives(model, ws, s.q, s.qd, s.U, 2.0, out);
     benchmark::DoNotOptimize(out.dqdd_dq.data());
   }
@@ -63,11 +77,28 @@ void BM_ForwardDynamicsDerivatives(benchmark::State& st, const std::string& name
 void BM_CostateTerms(benchmark::State& st, const std::string& name, bool secondOrder) {
   const RobotModel& model = arm(name);
   DynamicsWorkspace ws(model);
-  const State s = randomState(model.dof());
+  const std::array<State, 2> states = alternatingStates(model.dof());
+  int k = 0;
   CostateTerms out(model.dof());
   for (auto _ : st) {
+    const State& s = states[static_cast<std::size_t>(k++ & 1)];
     costateTerms(model, ws, s.q, s.qd, s.U, s.lambda2, 2.0, out, secondOrder);
     benchmark::DoNotOptimize(out.g.data());
+  }
+}
+
+// q̈ and the costate gradient only (one reverse sweep): what a right-hand side without a
+// Jacobian costs.
+void BM_CostateGradient(benchmark::State& st, const std::string& name) {
+  const RobotModel& model = arm(name);
+  DynamicsWorkspace ws(model);
+  const std::array<State, 2> states = alternatingStates(model.dof());
+  int k = 0;
+  Eigen::VectorXd qdd(model.dof()), g(2 * model.dof());
+  for (auto _ : st) {
+    const State& s = states[static_cast<std::size_t>(k++ & 1)];
+    costateGradient(model, ws, s.q, s.qd, s.U, s.lambda2, 2.0, qdd, g);
+    benchmark::DoNotOptimize(g.data());
   }
 }
 
@@ -82,6 +113,9 @@ BENCHMARK_CAPTURE(BM_ForwardDynamicsDerivatives, puma560, std::string("puma560")
 BENCHMARK_CAPTURE(BM_CostateTerms, twolink_first, std::string("twolink"), false);
 BENCHMARK_CAPTURE(BM_CostateTerms, threelink_first, std::string("threelink"), false);
 BENCHMARK_CAPTURE(BM_CostateTerms, puma560_first, std::string("puma560"), false);
+BENCHMARK_CAPTURE(BM_CostateGradient, twolink, std::string("twolink"));
+BENCHMARK_CAPTURE(BM_CostateGradient, threelink, std::string("threelink"));
+BENCHMARK_CAPTURE(BM_CostateGradient, puma560, std::string("puma560"));
 BENCHMARK_CAPTURE(BM_CostateTerms, twolink_second, std::string("twolink"), true);
 BENCHMARK_CAPTURE(BM_CostateTerms, threelink_second, std::string("threelink"), true);
 BENCHMARK_CAPTURE(BM_CostateTerms, puma560_second, std::string("puma560"), true);
