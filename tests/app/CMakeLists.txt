@@ -61,3 +61,28 @@ if(Python3_Interpreter_FOUND)
             ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json ${CMAKE_CURRENT_BINARY_DIR}/limit_csv)
   set_tests_properties(cli.limit.csv PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "limit csv ok")
 endif()
+
+# Bad command lines and inputs (docs/reliability.md, "Bad input"): exit 2 and a message naming
+# what is wrong. ARGS is one shell-quoted string; $cli and $m (the paper's project) are set.
+function(payload_cli_bad name regex args)
+  add_test(NAME cli.bad.${name}
+    COMMAND sh -c "cli=\"$<TARGET_FILE:payload-cli>\"; m=\"${PROJECT_SOURCE_DIR}/models/twolink/twolink.json\"; \"$cli\" ${args} 2>&1; echo exit=$?")
+  set_tests_properties(cli.bad.${name} PROPERTIES LABELS app TIMEOUT 60 PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+payload_cli_bad(unknown_command "unknown command 'frobnicate' \\(see payload-cli --help\\).*exit=2" "frobnicate")
+payload_cli_bad(unknown_option "payload-cli solve: unknown option '--frob'.*exit=2" "solve \"$m\" --frob")
+payload_cli_bad(set_needs_value "payload-cli solve: --set needs a value.*exit=2" "solve \"$m\" --set")
+payload_cli_bad(set_syntax "--set needs KEY=VALUE, got 'nokey'.*exit=2" "solve \"$m\" --set nokey")
+payload_cli_bad(samples "--samples needs a whole number from 2 to 1000000, got 'abc'.*exit=2" "solve \"$m\" --samples abc")
+payload_cli_bad(threads "--threads needs a whole number from 1 to 1024, got '0'.*exit=2"
+  "sweep \"$m\" --param weights.W2 --values 0,1 --threads 0")
+payload_cli_bad(no_project "usage: payload-cli solve PROJECT.*exit=2" "solve")
+payload_cli_bad(two_projects "one project file only.*exit=2" "solve \"$m\" \"$m\"")
+payload_cli_bad(unknown_motor "motors\\.nosuch: the arm has no moving joint of that name.*exit=2"
+  "solve \"$m\" --set 'motors.nosuch={\"stallTorque\":1,\"noLoadSpeed\":1}'")
+payload_cli_bad(tf_zero "twolink\\.json: task\\.tf: must be positive \\(travel time, s\\).*exit=2" "solve \"$m\" --set task.tf=0")
+payload_cli_bad(not_utf8 "--set: not valid UTF-8 text.*exit=2" "solve \"$m\" --set \"name=$(printf '\\377')\"")
+payload_cli_bad(project_over_cap "the project file is 52428801 bytes, over the 50 MB cap.*exit=2"
+  "--version >/dev/null; f=\"${CMAKE_CURRENT_BINARY_DIR}/over_cap.json\"; truncate -s 52428801 \"$f\"; \"$cli\" solve \"$f\" 2>&1; e=$?; rm -f \"$f\"; (exit $e)")
+payload_cli_bad(urdf_over_cap "the URDF file is 52428801 bytes, over the 50 MB cap.*exit=2"
+  "--version >/dev/null; f=\"${CMAKE_CURRENT_BINARY_DIR}/over_cap.urdf\"; truncate -s 52428801 \"$f\"; \"$cli\" model \"$f\" 2>&1; e=$?; rm -f \"$f\"; (exit $e)")
