@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -39,6 +40,29 @@ class ArmGeometry {
   mutable std::vector<std::vector<Eigen::Vector2d>> outline_;
   mutable bool outlineDone_ = false;
 };
+
+// What both arm views derive from an arm and its visuals when the arm changes: which
+// bodies have a mesh (drawn thin sticks over them), and the scale of the picture, the
+// stick figure's length at q = 0 (m, at least 0.2).
+struct ArmViewScale {
+  std::vector<bool> bodyHasMesh;
+  double reach = 0.2;  // m
+};
+template <class Visuals>
+ArmViewScale armViewScale(const ArmGeometry* arm, const Visuals& visuals) {
+  ArmViewScale s;
+  const int n = arm ? arm->model().dof() : 0;
+  s.bodyHasMesh.assign(static_cast<size_t>(n), false);
+  for (const auto& v : visuals)
+    if (v.body >= 0 && v.body < n && !v.mesh.vertices.empty()) s.bodyHasMesh[static_cast<size_t>(v.body)] = true;
+  if (arm) {
+    const auto pts = arm->stickPoints(Eigen::VectorXd::Zero(n));
+    double length = 0.0;
+    for (size_t i = 1; i < pts.size(); ++i) length += (pts[i] - pts[i - 1]).norm();
+    s.reach = std::max(length, 0.2);
+  }
+  return s;
+}
 
 // q (rad) at time t (s) of a sampled trajectory, linear between samples, clamped to [0, tf].
 Eigen::VectorXd configurationAt(const Trajectory& trajectory, double t);

@@ -131,17 +131,9 @@ void ArmView3D::setArm(std::shared_ptr<const ArmGeometry> arm, std::vector<LinkV
   arm_ = std::move(arm);
   visuals_ = std::move(visuals);
   const int n = arm_ ? arm_->model().dof() : 0;
-  bodyHasMesh_.assign(static_cast<size_t>(n), false);
-  for (const LinkVisual& v : visuals_)
-    if (v.body >= 0 && v.body < n && !v.mesh.vertices.empty())
-      bodyHasMesh_[static_cast<size_t>(v.body)] = true;
-  reach_ = 0.2;
-  if (arm_) {
-    const auto pts = arm_->stickPoints(Eigen::VectorXd::Zero(n));
-    double length = 0.0;
-    for (size_t i = 1; i < pts.size(); ++i) length += (pts[i] - pts[i - 1]).norm();
-    reach_ = std::max(length, 0.2);
-  }
+  ArmViewScale scale = armViewScale(arm_.get(), visuals_);
+  bodyHasMesh_ = std::move(scale.bodyHasMesh);
+  reach_ = scale.reach;
   q_ = Eigen::VectorXd::Zero(n);
   update();
 }
