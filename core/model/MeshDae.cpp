@@ -60,6 +60,12 @@ std::string daeProblem(const std::string& text) {
           return std::string("DAE: <") + element->Value() + "> holds '" + bad + "', not a finite number";
       }
       if (const char* id = element->Attribute("id")) ids.insert(id);
+      // Every <instance_*> names what it instances (instance_material by target, the rest by url).
+      if (std::strncmp(element->Value(), "instance_", 9) == 0) {
+        const char* needed = std::strcmp(element->Value(), "instance_material") == 0 ? "target" : "url";
+        if (!element->Attribute(needed))
+          return std::string("DAE: <") + element->Value() + "> has no " + needed + " attribute";
+      }
       for (const char* attribute : {"url", "source", "target"})
         if (const char* ref = element->Attribute(attribute); ref && ref[0] == '#')
           references.emplace_back(element->Value(), ref + 1);

@@ -225,6 +225,12 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
                                       Eigen::Vector3d::Ones(), &error)
                   .vertices.empty());
   EXPECT_EQ(error, "DAE: <instance_visual_scene> refers to '#scene', which is not defined");
+  // A third: the scene's instance has no url at all.
+  const std::string noUrl = regression("mesh/leak-assimp-dae-instance-without-url.dae.txt");
+  EXPECT_TRUE(
+      payload::readMeshBuffer(noUrl.substr(noUrl.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
+          .vertices.empty());
+  EXPECT_EQ(error, "DAE: <instance_visual_scene> has no url attribute");
   EXPECT_TRUE(
       payload::readMeshBuffer("<COLLADA><node>", "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
   EXPECT_EQ(error.rfind("DAE: not well-formed XML", 0), 0u) << error;
