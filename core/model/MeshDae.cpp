@@ -42,6 +42,17 @@ std::string badNumber(std::string_view text) {
   return {};
 }
 
+std::size_t countWords(std::string_view text) {
+  std::size_t words = 0;
+  bool inWord = false;
+  for (const char c : text) {
+    const bool space = std::isspace(static_cast<unsigned char>(c)) != 0;
+    if (!space && !inWord) ++words;
+    inWord = !space;
+  }
+  return words;
+}
+
 }  // namespace
 
 std::string daeProblem(const std::string& text) {
@@ -58,6 +69,18 @@ std::string daeProblem(const std::string& text) {
         const char* content = element->GetText();
         if (const std::string bad = badNumber(content ? content : ""); !bad.empty())
           return std::string("DAE: <") + element->Value() + "> holds '" + bad + "', not a finite number";
+      }
+      // An array's count must be there and match its values (Assimp 5.2 dereferences null without it).
+      if (std::strcmp(element->Value(), "float_array") == 0 ||
+          std::strcmp(element->Value(), "int_array") == 0) {
+        const char* count = element->Attribute("count");
+        const char* content = element->GetText();
+        const std::size_t values = countWords(content ? content : "");
+        if (!count || std::to_string(values) != count) {
+          return std::string("DAE: <") + element->Value() + "> count=\"" +
+                 (count ? std::string(count).substr(0, 20) : "") + "\" does not match its " +
+                 std::to_string(values) + " values";
+        }
       }
       if (const char* id = element->Attribute("id")) ids.insert(id);
       // Every <instance_*> names what it instances (instance_material by target, the rest by url).

@@ -231,6 +231,16 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
       payload::readMeshBuffer(noUrl.substr(noUrl.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
           .vertices.empty());
   EXPECT_EQ(error, "DAE: <instance_visual_scene> has no url attribute");
+  // fuzz_mesh (crash, SEGV in Assimp): a <float_array> without its count attribute.
+  const std::string noCount = regression("mesh/crash-assimp-dae-float-array-without-count.dae.txt");
+  EXPECT_TRUE(
+      payload::readMeshBuffer(noCount.substr(noCount.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
+          .vertices.empty());
+  EXPECT_EQ(error, "DAE: <float_array> count=\"\" does not match its 12 values");
+  EXPECT_TRUE(payload::readMeshBuffer("<COLLADA><float_array count=\"3\">1 2</float_array></COLLADA>", "dae",
+                                      Eigen::Vector3d::Ones(), &error)
+                  .vertices.empty());
+  EXPECT_EQ(error, "DAE: <float_array> count=\"3\" does not match its 2 values");
   EXPECT_TRUE(
       payload::readMeshBuffer("<COLLADA><node>", "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
   EXPECT_EQ(error.rfind("DAE: not well-formed XML", 0), 0u) << error;
