@@ -13,6 +13,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLockFile>
 #include <QPushButton>
 #include <QStandardPaths>
 #include <QToolBar>
@@ -60,7 +61,18 @@ Autosave::Autosave(MainWindow* window) : QObject(window), window_(window), path_
 }
 
 Autosave::~Autosave() {
-  if (owns_ && !offered_) QFile::remove(path_);
+  if (locked_ && owns_ && !offered_) QFile::remove(path_);
+}
+
+bool Autosave::holdLock() {
+  if (lock_) return locked_;
+  QDir().mkpath(QFileInfo(path_).absolutePath());
+  lock_ = std::make_unique<QLockFile>(path_ + QStringLiteral(".lock"));
+  lock_->setStaleLockTime(0);  // stale only when its process is gone (kill -9 included)
+  locked_ = lock_->tryLock(0);
+  if (!locked_)
+    error_ = tr("another Payload Studio window holds %1: autosave is off in this one").arg(path_);
+  return locked_;
 }
 
 void Autosave::onChanged() {
@@ -78,25 +90,29 @@ void Autosave::onClean() {
 }
 
 void Autosave::removeFile() {
+  if (!locked_) return;  // another instance's file
   if (QFile::exists(path_)) QFile::remove(path_);
   owns_ = false;
 }
 
 bool Autosave::writeNow() {
   if (offered_) return false;  // never over a recovery the user has not answered yet
-  const ProjectSession& s = window_->session();
-  Project project = window_->currentProject();
-  if (!s.embedded) {
-    // Absolute, so the file can be read from the recovery folder.
-    project.urdf = project.urdfPath;
-  }
-  QJsonObject root;
-  root[QLatin1String(kMarker)] = kRecoveryVersion;
-  root[QStringLiteral("source")] = QString::fromStdString(s.project.sourceFile);
-  root[QStringLiteral("embedded")] = s.embedded;
-  root[QStringLiteral("written")] = QDateTime::currentDateTime().toString(Qt::ISODate);
-  root[QStringLiteral("project")] = QString::fromStdString(projectToJson(project));
+  if (!holdLock()) return false;
   try {
+    const ProjectSession& s = window_->session();
+    Project project = window_->currentProject();
+    if (!s.embedded) {
+      // Absolute, so the file can be read from the recovery folder.
+      project.urdf = project.urdfPath;
+    }
+    QJsonObject root;
+    root[QLatin1String(kMarker)] = kRecoveryVersion;
+    root[QStringLiteral("source")] = QString::fromStdString(s.project.sourceFile);
+    root[QStringLiteral("embedded")] = s.embedded;
+    root[QStringLiteral("written")] = QDateTime::currentDateTime().toString(Qt::ISODate);
+    // projectToJson throws on text that is not UTF-8 (a name from a URDF, say): caught here,
+    // a timer's slot must not throw.
+    root[QStringLiteral("project")] = QString::fromStdString(projectToJson(project));
     QDir().mkpath(QFileInfo(path_).absolutePath());
     writeFileAtomically(path_.toStdString(), QJsonDocument(root).toJson().toStdString());
   } catch (const std::exception& e) {
@@ -111,7 +127,7 @@ bool Autosave::writeNow() {
 
 void Autosave::checkForRecovery() {
   const QFileInfo file(path_);
-  if (!file.exists()) return;
+  if (!file.exists() || !holdLock()) return;
   const QJsonObject root = QJsonDocument::fromJson(readAll(path_)).object();
   if (root.value(QLatin1String(kMarker)).toInt() != kRecoveryVersion) {
     error_ = tr("%1 is not a recovery file; left alone").arg(path_);
@@ -125,23 +141,25 @@ void Autosave::checkForRecovery() {
     return;
   }
   offered_ = true;
-  if (choice_ == Choice::Restore) {
-    restore();
-    return;
-  }
+  if (choice_ == Choice::Restore && restore()) return;
   if (choice_ == Choice::Discard) {
     discard();
     return;
   }
+  // Asked, or an automatic restore failed: the user decides, with the reason shown.
+  showOffer(source, file.lastModified().toString(QStringLiteral("yyyy-MM-dd hh:mm:ss")));
+}
+
+void Autosave::showOffer(const QString& source, const QString& written) {
   offer_ = new QToolBar(tr("Recovery"), window_);
   offer_->setObjectName(QStringLiteral("recoveryBar"));
   offer_->setMovable(false);
   const QString name = source.isEmpty() ? tr("an unsaved project") : source;
-  offer_->addWidget(
-      new QLabel(tr("Payload Studio did not exit cleanly. Unsaved changes to %1 from %2 can be "
-                    "restored.  ")
-                     .arg(name, file.lastModified().toString(QStringLiteral("yyyy-MM-dd hh:mm:ss"))),
-                 offer_));
+  QString text = tr("Payload Studio did not exit cleanly. Unsaved changes to %1 from %2 can be "
+                    "restored (autosave waits for your choice).  ")
+                     .arg(name, written);
+  if (!error_.isEmpty()) text += error_ + QStringLiteral("  ");
+  offer_->addWidget(new QLabel(text, offer_));
   auto* restoreButton = new QPushButton(tr("&Restore"), offer_);
   auto* discardButton = new QPushButton(tr("&Discard"), offer_);
   offer_->addWidget(restoreButton);

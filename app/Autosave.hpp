@@ -7,6 +7,10 @@
 // newer than its project, the window offers, in an info bar, to restore it (Restore /
 // Discard); nothing blocks.
 //
+// One window at a time owns the recovery file: it is locked (a QLockFile beside it, freed
+// when the process ends, even by kill -9); a second running instance neither offers nor
+// writes it and says so in lastError(). While an offer is unanswered, autosave waits.
+//
 // Environment (for tests; documented in docs/gui.md):
 //   PAYLOAD_AUTOSAVE_MS      the interval, ms (default 30000)
 //   PAYLOAD_RECOVERY_FILE    the recovery file (default <AppDataLocation>/recovery.json)
@@ -16,6 +20,9 @@
 #include <QString>
 #include <QTimer>
 
+#include <memory>
+
+class QLockFile;
 class QToolBar;
 
 namespace payload::app {
@@ -61,6 +68,8 @@ class Autosave : public QObject {
   void onClean();
   void checkForRecovery();
   void removeFile();
+  bool holdLock();  // takes the recovery file's lock on first use; false if another holds it
+  void showOffer(const QString& source, const QString& written);
 
   MainWindow* window_;
   QString path_;
@@ -71,6 +80,8 @@ class Autosave : public QObject {
   bool offered_ = false;  // a recovery file found at start and not yet answered
   QToolBar* offer_ = nullptr;
   QString error_;
+  std::unique_ptr<QLockFile> lock_;
+  bool locked_ = false;
 };
 
 }  // namespace payload::app

@@ -21,7 +21,8 @@ ReplayRunner::ReplayRunner(QObject* parent) : QObject(parent), label_(new QLabel
 
 ReplayRunner::~ReplayRunner() {
   latest_->store(0);
-  pool_.waitForDone();  // a running replay finishes (bounded: CVODE's step cap)
+  if (running_) running_->store(true);
+  pool_.waitForDone();  // a running replay stops at its next CVODE step
 }
 
 void ReplayRunner::request(ResultPtr result, TrajectoryPtr trajectory) {
@@ -29,6 +30,7 @@ void ReplayRunner::request(ResultPtr result, TrajectoryPtr trajectory) {
   result_ = std::move(result);
   trajectory_ = std::move(trajectory);
   latest_->store(++pendingId_);  // supersedes a queued or running replay
+  if (running_) running_->store(true);
   const bool cheap = costRatio_ >= 0.0 && costRatio_ <= budget_;
   label_->setStyleSheet(QStringLiteral("color: #888;"));
   if (costRatio_ < 0.0 || cheap) {
@@ -48,10 +50,15 @@ void ReplayRunner::start() {
   figures->result = result_;
   figures->trajectory = trajectory_;
   auto latest = latest_;
-  pool_.start([this, id, figures, latest] {
+  if (running_) running_->store(true);
+  auto cancel = std::make_shared<std::atomic<bool>>(false);
+  running_ = cancel;
+  pool_.start([this, id, figures, latest, cancel] {
     if (latest->load() != id) return;  // superseded before it started
     const auto begin = std::chrono::steady_clock::now();
-    figures->replay = sim::replayOpenLoop(*figures->result);
+    sim::ReplayOptions options;
+    options.cancel = cancel.get();
+    figures->replay = sim::replayOpenLoop(*figures->result, options);
     figures->time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     if (latest->load() != id) return;
     QMetaObject::invokeMethod(

@@ -63,6 +63,9 @@ class ReplayRunner : public QObject {
   TrajectoryPtr trajectory_;
   quint64 pendingId_ = 0, doneId_ = 0;
   std::shared_ptr<std::atomic<quint64>> latest_ = std::make_shared<std::atomic<quint64>>(0);
+  // The cancel flag of the replay last started: set when a newer solution or the window's
+  // close supersedes it, so a long replay stops instead of running to its step cap.
+  std::shared_ptr<std::atomic<bool>> running_;
   ReplayPtr last_;
   double costRatio_ = -1.0;  // unknown until the first replay
   double budget_ = 0.2;

@@ -1,5 +1,7 @@
 #include "core/direct/DirectLimit.hpp"
 
+#include "core/ocp/OcpSolver.hpp"
+
 #include "core/direct/HermiteSimpsonNlp.hpp"
 #include "core/ocp/OcpResult.hpp"
 
@@ -115,6 +117,12 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
   LimitResult result;
   result.status = "failed";
   if (options.intervals < 1) throw std::invalid_argument("direct limit: intervals must be at least 1");
+  if (std::string why = nonFiniteValue(problem); !why.empty()) {
+    result.status = "non_finite";
+    result.message = "not attempted: " + why;
+    result.time_s = seconds(start);
+    return result;
+  }
 
   WarmStart current = warm ? *warm : inverseDynamicsGuess(problem, 0.0);
   int intervals = options.intervals;

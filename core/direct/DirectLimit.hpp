@@ -69,7 +69,7 @@ struct MeshSolve {
 
 struct LimitResult {
   bool ok = false;     // the last mesh solved and the refinement converged
-  std::string status;  // "converged", "not_converged", "failed", "cancelled", "time_cap"
+  std::string status;  // "converged", "not_converged", "failed", "cancelled", "time_cap", "non_finite"
   std::string message;
   double mpLimit = 0.0;  // kg, on the finest mesh solved
   int intervals = 0;     // that mesh

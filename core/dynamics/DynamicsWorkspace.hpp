@@ -3,6 +3,10 @@
 // Everything one thread needs to evaluate the dynamics of one model repeatedly without
 // allocating: the double DynamicsData, the Cholesky factor of D(q), scratch matrices and the
 // AD derivative engine. Build one per model and per thread; not shareable across threads.
+// The model's numbers are taken at construction (ChainConstants) and must not change while
+// the workspace lives: a workspace reuses D(q)'s factorisation and C + G when called again
+// with the same model object, gravity, q, q̇ and mp (bit for bit); for an edited model, build
+// a new workspace.
 
 #include "core/dynamics/DynamicsData.hpp"
 

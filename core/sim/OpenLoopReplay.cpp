@@ -105,6 +105,7 @@ ReplayResult replayOpenLoop(const OcpResult& result, const ReplayOptions& option
     settings.relTol = options.relTol;
     settings.absTol = Eigen::VectorXd::Constant(2 * n, options.absTol);
     settings.maxSteps = options.maxSteps;
+    settings.cancel = options.cancel;
     settings.maxSwitches = 1000;
     settings.maxOutputGap = p.tf / std::max(1, options.outputPoints);
     settings.switchingCount = 2 * n;

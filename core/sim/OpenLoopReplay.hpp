@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include <atomic>
+
 #include <algorithm>
 #include <limits>
 #include <string>
@@ -26,6 +28,7 @@ struct ReplayOptions {
   double absTol = 1e-12;    // CVODE absolute tolerance (rad, rad/s)
   int outputPoints = 2000;  // at least this many points compared with the BVP trajectory
   long maxSteps = 200000;
+  const std::atomic<bool>* cancel = nullptr;  // polled by the integrator; ok = false when set
 };
 
 struct ReplayResult {

@@ -161,3 +161,26 @@ TEST_F(Recovery, RecoveryOlderThanTheProjectIsNotOffered) {
 }
 
 }  // namespace
+
+TEST_F(Recovery, ASecondInstanceLeavesTheFirstOnesRecoveryAlone) {
+  // The first instance edits and autosaves, and keeps running; a second one started with
+  // "discard" must neither offer nor delete the file the first one owns (it is locked).
+  QProcess first;
+  const QString edited = dir_.filePath(QStringLiteral("edited.json"));
+  start(first, {QStringLiteral("edit"), project_, QStringLiteral("1.3"), QStringLiteral("2.0"), edited});
+  QElapsedTimer clock;
+  clock.start();
+  while (!QFileInfo::exists(edited) && clock.elapsed() < 60000 && first.state() == QProcess::Running)
+    first.waitForReadyRead(100);
+  ASSERT_TRUE(QFileInfo::exists(recovery_)) << "the first instance never autosaved";
+  QProcess second;
+  start(second, {QStringLiteral("restore"), project_, dir_.filePath(QStringLiteral("unused.json"))},
+        QStringLiteral("discard"));
+  // Long enough for the second window to open, solve and look for a recovery file.
+  second.waitForFinished(8000);
+  EXPECT_TRUE(QFileInfo::exists(recovery_)) << "the second instance deleted the first one's recovery";
+  second.kill();
+  second.waitForFinished(10000);
+  first.kill();
+  first.waitForFinished(10000);
+}

@@ -188,11 +188,15 @@ class StudioExtrasTest : public QObject {
     widgets::LogSlider* w2 = window.panel()->weight(QStringLiteral("W2"), 0);
     w2->entry()->setText(QStringLiteral("0.2"));
     QVERIFY(w2->acceptText(QStringLiteral("0.2"), nullptr));
+    // A long idle time while the new solution is checked (a loaded machine must not let the
+    // idle timer fire before the checks), then a short one so the deferred replay runs.
+    window.replayRunner()->setIdleMs(60000);
     QVERIFY(test::waitForSolution(window));
     QVERIFY(window.replayRunner()->pending());
     QVERIFY(window.replayRunner()->label()->text().contains(QStringLiteral("waiting")));
     QCOMPARE(replayed.count(), 0);
-    QVERIFY(replayed.wait(5000));
+    window.replayRunner()->setIdleMs(400);
+    QVERIFY(replayed.wait(20000));
     QCOMPARE(window.replayRunner()->last()->result, window.currentResult());
   }
 

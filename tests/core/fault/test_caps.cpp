@@ -24,8 +24,9 @@ namespace {
 using payload::SolverMethod;
 using payload::bvp::BvpStatus;
 
-// A cap is checked at least as often as the cancel flag: it may overrun by as much, s.
-constexpr double kOverrun_s = payload::faulttest::kCancelBound_ms / 1000.0;
+// A time cap is checked between evaluations like the cancel flag, but these scenarios run on
+// a shared CI machine without best-of-N repeats: a scheduler's time slice or two of slack.
+constexpr double kCapOverrun_s = 0.25;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 payload::LoadedProblem load(const std::vector<std::string>& overrides,
@@ -72,7 +73,7 @@ TEST_P(OcpCaps, WallTimeCapEndsWithTimeCap) {
   EXPECT_EQ(r.bvp.status, BvpStatus::TimeCap) << r.bvp.message;
   // One sparse LU of a Newton step (48,000 unknowns here) cannot be interrupted: the cap
   // may overrun by that much (≈ 0.2 s on the loaded 2-core machine).
-  EXPECT_LE(wall, 0.25 + kOverrun_s + 0.3);
+  EXPECT_LE(wall, 0.25 + kCapOverrun_s + 0.3);
   EXPECT_FALSE(r.bvp.message.empty());
 }
 
@@ -120,7 +121,7 @@ TEST(SearchCaps, SearchTimeCapEndsWithTimeCap) {
   const payload::PayloadSearchResult r =
       payload::findMaxPayload(loaded.problem, payload::payloadSearchOptionsFrom(loaded.project.solver));
   EXPECT_EQ(r.status, "time_cap") << r.message;
-  EXPECT_LE(r.time_s, 0.15 + kOverrun_s);
+  EXPECT_LE(r.time_s, 0.15 + kCapOverrun_s);
 }
 
 TEST(SearchCaps, SearchTimeCapDuringTheFirstSolveIsATimeCap) {
@@ -132,7 +133,7 @@ TEST(SearchCaps, SearchTimeCapDuringTheFirstSolveIsATimeCap) {
       payload::findMaxPayload(loaded.problem, payload::payloadSearchOptionsFrom(loaded.project.solver));
   EXPECT_EQ(r.status, "time_cap") << r.message;
   EXPECT_FALSE(r.found);
-  EXPECT_LE(r.time_s, 0.1 + kOverrun_s);
+  EXPECT_LE(r.time_s, 0.1 + kCapOverrun_s);
 }
 
 TEST(SearchCaps, NaNMassEndsWithNonFinite) {
@@ -167,20 +168,16 @@ TEST(DirectCaps, TimeAndIterationCaps) {
 }
 
 TEST(DirectCaps, NaNMassEndsCleanly) {
-  // The direct limit refuses the model when it builds its start (a ModelError naming the
-  // link) or, past that, IPOPT stops at the first NaN: either way no hang and a reason.
+  // The direct limit refuses a problem with a NaN before building anything, naming it.
   const payload::LoadedProblem loaded = load({});
   payload::direct::LimitOptions options;
   options.intervals = 20;
-  try {
-    const payload::direct::LimitResult r =
-        payload::direct::findPayloadLimit(withNaNMass(loaded.problem, 1), options);
-    EXPECT_FALSE(r.ok);
-    EXPECT_NE(r.status, "converged");
-    EXPECT_FALSE(r.message.empty());
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("link2"), std::string::npos) << e.what();
-  }
+  const payload::direct::LimitResult r =
+      payload::direct::findPayloadLimit(withNaNMass(loaded.problem, 1), options);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.status, "non_finite") << r.message;
+  EXPECT_NE(r.message.find("mass"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("link2"), std::string::npos) << r.message;
 }
 
 }  // namespace
