@@ -167,6 +167,7 @@ class MainWindow : public QMainWindow {
   widgets::SweepPanel* sweepPanel_ = nullptr;
   QDockWidget* sweepDock_ = nullptr;
   widgets::LimitRunner* limitRunner_ = nullptr;
+  std::shared_ptr<const RobotModel> limitFor_;  // the arm of the direct limit last started
 
   widgets::ResultPtr shown_;  // last good solution on screen
   widgets::TrajectoryPtr shownTrajectory_;

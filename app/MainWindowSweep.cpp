@@ -66,11 +66,18 @@ void MainWindow::computeDirectLimit() {
     return;
   }
   // Warm start from the solution on screen when it is this task's (payload, states, torques).
-  limitRunner_->start(*problem, stale_ ? nullptr : shown_, project_.solver.searchTimeCap);
+  if (!limitRunner_->start(*problem, stale_ ? nullptr : shown_, project_.solver.searchTimeCap)) return;
+  limitFor_ = session_.model;  // a result for another arm (a project opened since) is dropped
   statusBar()->showMessage(tr("Computing the direct limit (IPOPT, mesh refinement)…"));
 }
 
 void MainWindow::onDirectLimit(const LimitRunPtr& run) {
+  if (limitFor_ != session_.model) {
+    // Computed for the arm of a project that has since been closed: not this one's.
+    statusBar()->showMessage(tr("A direct limit for the previous project was discarded"), 5000);
+    emit directLimitFinished(false, 0.0);
+    return;
+  }
   const direct::LimitResult& r = run->limit;
   if (!run->error.isEmpty() || !run->trajectory) {
     const QString why = run->error.isEmpty() ? QString::fromStdString(r.message) : run->error;
@@ -95,6 +102,10 @@ void MainWindow::onDirectLimit(const LimitRunPtr& run) {
 
 void MainWindow::loadSweepRun(const std::shared_ptr<const SweepPoint>& point) {
   if (!point || !point->outcome.final || !point->trajectory) return;
+  if (point->model != session_.model) {
+    statusBar()->showMessage(tr("That sweep point belongs to the previous project's arm"), 5000);
+    return;
+  }
   // The point's project becomes the window's (the swept value applied, payload.mp = mp_max),
   // shown with the search's own solution at mp_max (no re-solve at the edge of feasibility).
   liveTimer_.stop();

@@ -194,8 +194,11 @@ void SweepPanel::onPoint(const SweepPointPtr& point) {
 void SweepPanel::onFinished(bool cancelled, int done, double seconds) {
   run_->setEnabled(true);
   cancel_->setEnabled(false);
+  const QString failure = runner_->lastError();
   status_->setText(
-      cancelled
+      !failure.isEmpty()
+          ? tr("Failed after %1 of %2 points: %3").arg(done).arg(points_.size()).arg(failure)
+      : cancelled
           ? tr("Cancelled: %1 of %2 points in %3 s").arg(done).arg(points_.size()).arg(seconds, 0, 'f', 1)
           : tr("%1: %2 points in %3 s").arg(key0_).arg(done).arg(seconds, 0, 'f', 1));
   emit sweepFinished(cancelled);

@@ -85,6 +85,7 @@ bool SweepRunner::start(const SweepSpec& spec, QString* error) {
         job.limitOptions.timeCap = p.solver.searchTimeCap;
         jobs->push_back(std::move(job));
         SweepPoint point;
+        point.model = spec.model;
         point.job = static_cast<int>(points->size());
         point.key = spec.key;
         point.value = spec.values[v];
@@ -104,7 +105,7 @@ bool SweepRunner::start(const SweepSpec& spec, QString* error) {
   thread_ = QThread::create([this, jobs, points, cancel, threads] {
     const auto started = std::chrono::steady_clock::now();
     std::atomic<int> done{0};
-    bool failed = false;
+    QString failure;  // an exception's message: the sweep failed, it was not cancelled
     try {
       direct::runSweep(
           *jobs, threads,
@@ -122,20 +123,21 @@ bool SweepRunner::start(const SweepSpec& spec, QString* error) {
                 this, [this, shared] { emit pointFinished(shared); }, Qt::QueuedConnection);
           },
           cancel.get());
-    } catch (const std::exception&) {
-      failed = true;
+    } catch (const std::exception& e) {
+      failure = QString::fromUtf8(e.what());
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    const bool cancelled = cancel->load() || failed;
+    const bool cancelled = cancel->load() || !failure.isEmpty();
     const int count = done.load();
     QMetaObject::invokeMethod(
         this,
-        [this, cancelled, count, seconds] {
+        [this, cancelled, count, seconds, failure] {
           if (thread_) {
             thread_->wait();
             delete thread_;
             thread_ = nullptr;
           }
+          lastError_ = failure;
           emit finished(cancelled, count, seconds);
         },
         Qt::QueuedConnection);

@@ -53,6 +53,7 @@ struct SweepPoint {
   double value = 0.0;
   CostateFormulation formulation = CostateFormulation::Paper;
   Project project;  // with the value applied and payload.mp = mp_max
+  std::shared_ptr<const RobotModel> model;  // the window's arm it was computed for
   direct::SweepOutcome outcome;
   TrajectoryPtr trajectory;  // of outcome.final (the solution at mp_max), null if none
 };
@@ -70,15 +71,19 @@ class SweepRunner : public QObject {
   void cancel();
   bool running() const { return thread_ != nullptr; }
   int jobs() const { return jobs_; }
+  // Why the last sweep failed (an exception's message); empty when it ended or was cancelled.
+  QString lastError() const { return lastError_; }
 
  signals:
   void pointFinished(payload::widgets::SweepPointPtr point);
+  // cancelled is also true when the sweep failed; lastError() then says why.
   void finished(bool cancelled, int done, double seconds);
 
  private:
   QThread* thread_ = nullptr;
   std::shared_ptr<std::atomic<bool>> cancel_;
   int jobs_ = 0;
+  QString lastError_;
 };
 
 struct LimitRun {

@@ -27,8 +27,8 @@ using nlohmann::json;
 struct LimitArguments {
   std::string project;
   std::vector<std::string> overrides;
-  std::string csv;        // the trajectory CSV of `solve --csv`, uniform grid
-  std::string pointsCsv;  // t, q, qd, U at the collocation points
+  std::string trajectoryCsv;  // the trajectory CSV of `solve --csv`, uniform grid
+  std::string pointsCsv;      // --csv: t, q, qd, U at the collocation points
   int samples = 201;
   int intervals = 20;
   bool warm = true;
@@ -48,9 +48,9 @@ LimitArguments parse(const Arguments& args) {
     else if (a.rfind("--set=", 0) == 0)
       out.overrides.push_back(a.substr(6));
     else if (a == "--csv")
-      out.csv = value("--csv");
-    else if (a == "--points-csv")
-      out.pointsCsv = value("--points-csv");
+      out.pointsCsv = value("--csv");
+    else if (a == "--trajectory-csv")
+      out.trajectoryCsv = value("--trajectory-csv");
     else if (a == "--samples")
       out.samples = wholeNumber("--samples", value("--samples"), 2, 1000000);
     else if (a == "--json")
@@ -62,14 +62,14 @@ LimitArguments parse(const Arguments& args) {
     else if (a == "-h" || a == "--help") {
       std::printf(
           "Usage: payload-cli limit PROJECT [--set KEY=VALUE]... [--intervals N] [--no-warm] [--csv FILE]\n"
-          "                         [--samples N] [--points-csv FILE] [--json]\n"
+          "                         [--trajectory-csv FILE] [--samples N] [--json]\n"
           "  the arm's true maximum payload for the task by direct transcription (Hermite-Simpson, IPOPT),\n"
           "  mesh doubled from N intervals (default 20) until mp_limit moves by less than 1e-3 kg\n"
           "  --set KEY=VALUE  override a project key (as for solve)\n"
           "  --no-warm        start from an inverse-dynamics guess, not the indirect solution\n"
-          "  --csv FILE       the trajectory at mp_limit in the CSV format of solve --csv (t, q, qd, u,\n"
-          "                   Uplus, Uminus, lambda, x y z) on N uniform samples (--samples, default 201)\n"
-          "  --points-csv FILE  t, q, qd, U at the collocation points of the finest mesh\n"
+          "  --csv FILE       t, q, qd, U at the collocation points of the finest mesh\n"
+          "  --trajectory-csv FILE  the trajectory at mp_limit in the CSV format of solve --csv (t, q,\n"
+          "                   qd, u, Uplus, Uminus, lambda, x y z) on N uniform samples (--samples, default 201)\n"
           "  --json           one JSON object on stdout\n");
       throw UsageError("");
     } else if (!a.empty() && a[0] == '-')
@@ -133,10 +133,10 @@ int body(const LimitArguments& a) {
     writeFileAtomically(a.pointsCsv, limitCsv(r));
     std::fprintf(stderr, "wrote %s (%d points)\n", a.pointsCsv.c_str(), r.meshPoints);
   }
-  if (!a.csv.empty() && r.intervals > 0) {
+  if (!a.trajectoryCsv.empty() && r.intervals > 0) {
     const Trajectory tr = direct::sampleLimitTrajectory(l.problem, r, a.samples);
-    writeFileAtomically(a.csv, trajectoryCsv(tr, l.problem.model.get()));
-    std::fprintf(stderr, "wrote %s (%d samples)\n", a.csv.c_str(), a.samples);
+    writeFileAtomically(a.trajectoryCsv, trajectoryCsv(tr, l.problem.model.get()));
+    std::fprintf(stderr, "wrote %s (%d samples)\n", a.trajectoryCsv.c_str(), a.samples);
   }
   if (a.json) {
     json meshes = json::array();

@@ -52,7 +52,7 @@ b=$(\"$cli\" sweep \"$p\" --param weights.W2 --values 0,0.05 --costates paper,ex
 test -n \"$a\" && test \"$a\" = \"$b\" && echo $a")
 set_tests_properties(cli.sweep.serial_equals_parallel PROPERTIES LABELS app
   PASS_REGULAR_EXPRESSION "\"mp_max\":5\\.5[0-6][0-9]* \"mp_max\":6\\.0[0-9]* \"mp_max\":5\\.9[0-9]* \"mp_max\":6\\.0")
-# payload-cli limit --csv: the trajectory at mp_limit in solve's CSV format (header, q0/qf rows,
+# payload-cli limit --trajectory-csv: the trajectory at mp_limit in solve's CSV format (header, q0/qf rows,
 # torques within [Uminus, Uplus], payload at the tip, the dynamics at mp_limit).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""payload-cli limit --csv end to end: runs `limit PROJECT --csv --samples --json` and
+"""payload-cli limit --trajectory-csv end to end: runs `limit PROJECT --trajectory-csv --samples --json` and
 `solve PROJECT --csv`, then checks the limit CSV: same header as solve's, every cell a
 number, first/last rows at the task's q0/qf (and rest), every torque within
 [Uminus, Uplus], Uplus/Uminus = ±K1 − K2·qd for the project's motors, and the payload
@@ -18,7 +18,7 @@ limit_csv = os.path.join(outdir, "limit.csv")
 solve_csv = os.path.join(outdir, "solve.csv")
 samples = 801
 
-run = subprocess.run([cli, "limit", project, "--csv", limit_csv, "--samples", str(samples), "--json"],
+run = subprocess.run([cli, "limit", project, "--trajectory-csv", limit_csv, "--samples", str(samples), "--json"],
                      capture_output=True, text=True, check=True)
 result = json.loads(run.stdout)
 mp = result["mp_limit"]

@@ -103,7 +103,11 @@ class StudioSweepTest : public QObject {
     // W2 does not enter the limit: one line, no per-value curve, above every mp_max.
     QCOMPARE(panel->plot()->limitPoints(), 0);
     const double line = panel->plot()->limitLine();
-    QVERIFY2(line > 5.9 && line < 6.1, qPrintable(QString::number(line)));
+    // The line is core's direct limit for this task (the sweep computes it from its own start).
+    const direct::LimitResult limit = direct::findPayloadLimit(test::paperProblem(), direct::LimitOptions{});
+    QVERIFY(limit.ok);
+    QVERIFY2(std::abs(line - limit.mpLimit) < 2e-3,
+             qPrintable(QStringLiteral("%1 vs %2").arg(line).arg(limit.mpLimit)));
     for (const auto& p : panel->points()) QVERIFY(p->outcome.mpMax <= line + 0.01);
 
     // A click on the middle point (W2 = 0.01) loads that run.
@@ -170,7 +174,8 @@ class StudioSweepTest : public QObject {
              qPrintable(QStringLiteral("%1 vs %2").arg(mp).arg(core.mpLimit)));
     QListWidget* runs = window.runList();
     QVERIFY(runs->count() >= 1);
-    QVERIFY(runs->item(runs->count() - 1)->text().startsWith(QStringLiteral("direct limit mp=6.00")));
+    // The overlay's label names the limit the window computed.
+    QVERIFY(runs->item(runs->count() - 1)->text().startsWith(QStringLiteral("direct limit mp=%1").arg(mp, 0, 'f', 3)));
   }
 };
 
