@@ -70,6 +70,16 @@ std::string daeProblem(const std::string& text) {
         if (const std::string bad = badNumber(content ? content : ""); !bad.empty())
           return std::string("DAE: <") + element->Value() + "> holds '" + bad + "', not a finite number";
       }
+      // Transform elements have a fixed number of values (Assimp leaks its node tree otherwise).
+      static const std::pair<const char*, std::size_t> kArity[] = {
+          {"matrix", 16}, {"translate", 3}, {"rotate", 4}, {"scale", 3}, {"lookat", 9}, {"skew", 7}};
+      for (const auto& [name, arity] : kArity) {
+        if (std::strcmp(element->Value(), name) != 0) continue;
+        const char* content = element->GetText();
+        if (const std::size_t n = countWords(content ? content : ""); n != arity)
+          return std::string("DAE: <") + name + "> needs " + std::to_string(arity) + " numbers, has " +
+                 std::to_string(n);
+      }
       // An array's count must be there and match its values (Assimp 5.2 dereferences null without it).
       if (std::strcmp(element->Value(), "float_array") == 0 ||
           std::strcmp(element->Value(), "int_array") == 0) {
