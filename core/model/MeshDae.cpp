@@ -96,8 +96,10 @@ std::string daeProblem(const std::string& text) {
       // Every <instance_*> names what it instances (instance_material by target, the rest by url).
       if (std::strncmp(element->Value(), "instance_", 9) == 0) {
         const char* needed = std::strcmp(element->Value(), "instance_material") == 0 ? "target" : "url";
-        if (!element->Attribute(needed))
-          return std::string("DAE: <") + element->Value() + "> has no " + needed + " attribute";
+        const char* target = element->Attribute(needed);
+        if (!target) return std::string("DAE: <") + element->Value() + "> has no " + needed + " attribute";
+        if (target[0] != '#')  // external documents: not supported (Assimp leaks on them)
+          return std::string("DAE: <") + element->Value() + "> " + needed + " must be \"#id\" in this file";
       }
       for (const char* attribute : {"url", "source", "target"})
         if (const char* ref = element->Attribute(attribute); ref && ref[0] == '#')

@@ -241,17 +241,17 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
                                       Eigen::Vector3d::Ones(), &error)
                   .vertices.empty());
   EXPECT_EQ(error, "DAE: <float_array> count=\"3\" does not match its 2 values");
-  // fuzz_mesh (leaks): transforms with the wrong number of values (a 15-value <matrix>, a <lookat>).
+  // fuzz_mesh (leaks): a 15-value <matrix>; an instance url not of the form "#id".
   const std::string shortMatrix = regression("mesh/leak-assimp-dae-matrix-15-values.dae.txt");
   EXPECT_TRUE(payload::readMeshBuffer(shortMatrix.substr(shortMatrix.find('\n') + 1), "dae",
                                       Eigen::Vector3d::Ones(), &error)
                   .vertices.empty());
   EXPECT_EQ(error, "DAE: <matrix> needs 16 numbers, has 15");
-  const std::string lookat = regression("mesh/leak-assimp-dae-bad-lookat.dae.txt");
-  EXPECT_TRUE(
-      payload::readMeshBuffer(lookat.substr(lookat.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
-          .vertices.empty());
-  EXPECT_FALSE(error.empty());
+  const std::string external = regression("mesh/leak-assimp-dae-url-not-local.dae.txt");
+  EXPECT_TRUE(payload::readMeshBuffer(external.substr(external.find('\n') + 1), "dae",
+                                      Eigen::Vector3d::Ones(), &error)
+                  .vertices.empty());
+  EXPECT_EQ(error, "DAE: <instance_visual_scene> url must be \"#id\" in this file");
   EXPECT_TRUE(
       payload::readMeshBuffer("<COLLADA><node>", "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
   EXPECT_EQ(error.rfind("DAE: not well-formed XML", 0), 0u) << error;
