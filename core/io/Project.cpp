@@ -53,6 +53,7 @@ const json& defaults() {
         {"timeCap", 60.0},
         {"searchTimeCap", 600.0},
         {"continuation", true},
+        {"searchFailFast", true},
         {"shootingSegments", 20}}},
   };
   return document;
@@ -338,6 +339,8 @@ Project fromDocument(const json& d, const std::string& baseDirectory, const std:
   solver.searchTimeCap = positive(s["searchTimeCap"], "solver.searchTimeCap", source);
   if (!s["continuation"].is_boolean()) fail(source, "solver.continuation", "must be true or false");
   solver.continuation = s["continuation"].get<bool>();
+  if (!s["searchFailFast"].is_boolean()) fail(source, "solver.searchFailFast", "must be true or false");
+  solver.searchFailFast = s["searchFailFast"].get<bool>();
   solver.shootingSegments = integer(s["shootingSegments"], "solver.shootingSegments", source, 1);
   return p;
 }
@@ -455,6 +458,7 @@ std::string projectToJson(const Project& p) {
                  {"timeCap", s.timeCap},
                  {"searchTimeCap", s.searchTimeCap},
                  {"continuation", s.continuation},
+                 {"searchFailFast", s.searchFailFast},
                  {"shootingSegments", s.shootingSegments}};
   return d.dump(2) + "\n";
 }

@@ -63,6 +63,7 @@ struct SolverSettings {
   int maxNewtonIterations = 150;  // per solve
   double timeCap = 60.0;          // s, per solve
   double searchTimeCap = 600.0;   // s, for a whole payload search
+  bool searchFailFast = true;     // a failed warm attempt of the search stops after one mesh
   bool continuation = true;       // loosened-limits continuation when a cold solve fails
   int shootingSegments = 20;      // multiple shooting (when available)
 };

@@ -40,6 +40,7 @@ PayloadSearchOptions payloadSearchOptionsFrom(const SolverSettings& s) {
   options.accuracy = s.payloadAccuracy;
   options.epsilon = s.epsilon;
   options.timeCap = s.searchTimeCap;
+  options.failFast = s.searchFailFast;
   options.solve = solveOptionsFrom(s);
   return options;
 }
@@ -58,11 +59,12 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
     OcpSolveOptions solve = options.solve;
     solve.timeCap = std::min(solve.timeCap, std::max(1e-3, options.timeCap - elapsed(start)));
     // Near the limit a failed warm start means the step was too long: halve it rather than
-    // spend the time on a cold start, a continuation or a second, finer mesh (there the
-    // failed attempts used to refine to hundreds of nodes and took most of the search).
+    // spend the time on a cold start and a continuation; with failFast, not on a second,
+    // finer mesh either (there failed attempts refine to hundreds of nodes, most of the
+    // search's time; the price: an occasional feasible payload refused, docs/performance.md).
     if (warm) {
       solve.coldAfterWarm = false;
-      solve.maxFailedMeshes = 1;
+      if (options.failFast) solve.maxFailedMeshes = 1;
     }
     OcpResult r = solveOcp(p, solve, warm);
     ++out.solves;

@@ -22,6 +22,7 @@ struct PayloadSearchOptions {
   double accuracy = 0.01;  // e, kg
   double epsilon = 1e-3;   // ε of Eq. 26
   double timeCap = 600.0;  // s, whole search
+  bool failFast = true;    // a warm attempt gets one mesh (solver.searchFailFast)
   int maxSolves = 500;
   OcpSolveOptions solve;  // per payload (its cancel flag and progress are used too)
   // Called with each accepted payload's solution as it is found.

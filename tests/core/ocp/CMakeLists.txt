@@ -1,3 +1,4 @@
 payload_add_gtest(core_ocp_tests core
   test_hamiltonian_system.cpp
+  test_max_payload_search.cpp
 )
