@@ -6,6 +6,7 @@ target_sources(payload_core PRIVATE
   Mesh.cpp
   MeshStl.cpp
   MeshDae.cpp
+  MeshObj.cpp
 )
 # TinyXML (urdfdom's own XML parser): the URDF loader checks the joint tree before urdfdom builds it.
 find_library(PAYLOAD_TINYXML tinyxml REQUIRED)

@@ -1,6 +1,7 @@
 #include "core/model/Mesh.hpp"
 
 #include "core/model/MeshDae.hpp"
+#include "core/model/MeshObj.hpp"
 #include "core/model/MeshStl.hpp"
 #include "core/model/UrdfLoader.hpp"
 
@@ -318,11 +319,12 @@ TriangleMesh readMeshFile(const std::string& path, const Eigen::Vector3d& scale,
     }
     return stlMesh(bytes.str(), path, scale, error, vertexCap);
   }
-  if (format == "dae") {
+  if (format == "dae" || format == "obj") {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
-    if (const std::string problem = daeProblem(text.str()); !problem.empty()) {
+    const std::string problem = format == "dae" ? daeProblem(text.str()) : objProblem(text.str());
+    if (!problem.empty()) {
       setError(error, problem);
       return refused;
     }
@@ -354,8 +356,9 @@ TriangleMesh readMeshBuffer(const std::string& bytes, const std::string& extensi
     return refused;
   }
   if (format == "stl") return stlMesh(bytes, refused.source, scale, error, vertexCap);
-  if (format == "dae") {
-    if (const std::string problem = daeProblem(bytes); !problem.empty()) {
+  if (format == "dae" || format == "obj") {
+    const std::string problem = format == "dae" ? daeProblem(bytes) : objProblem(bytes);
+    if (!problem.empty()) {
       setError(error, problem);
       return refused;
     }

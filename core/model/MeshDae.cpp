@@ -53,9 +53,34 @@ std::size_t countWords(std::string_view text) {
   return words;
 }
 
+// Empty when every '&' starts one of XML's five entities or a character reference. TinyXML
+// drops an unknown one ("&2" reads as "2") where Assimp's own XML reader does not: a number
+// list that passes here can still make Assimp allocate gigabytes (found by fuzzing).
+std::string badEntity(std::string_view text) {
+  static const std::string_view kEntities[] = {"&amp;", "&lt;", "&gt;", "&quot;", "&apos;"};
+  for (std::size_t i = text.find('&'); i != std::string_view::npos; i = text.find('&', i + 1)) {
+    const std::string_view rest = text.substr(i);
+    bool known = false;
+    for (const std::string_view e : kEntities) known = known || rest.substr(0, e.size()) == e;
+    if (!known && rest.size() > 2 && rest[1] == '#') {
+      const bool hex = rest[2] == 'x';
+      std::size_t k = hex ? 3 : 2;
+      const std::size_t digits = k;
+      while (k < rest.size() && (hex ? std::isxdigit(static_cast<unsigned char>(rest[k]))
+                                     : std::isdigit(static_cast<unsigned char>(rest[k]))))
+        ++k;
+      known = k > digits && k < rest.size() && rest[k] == ';';
+    }
+    if (!known) return std::string(rest.substr(0, 12));
+  }
+  return {};
+}
+
 }  // namespace
 
 std::string daeProblem(const std::string& text) {
+  if (const std::string bad = badEntity(text); !bad.empty())
+    return "DAE: '" + bad + "…' is not an XML entity (write & as &amp;)";
   TiXmlDocument document;
   document.Parse(text.c_str());
   if (document.Error()) return std::string("DAE: not well-formed XML: ") + document.ErrorDesc();

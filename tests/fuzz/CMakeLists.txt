@@ -13,6 +13,7 @@ if(PAYLOAD_FUZZ)
     ${PROJECT_SOURCE_DIR}/core/model/Mesh.cpp
     ${PROJECT_SOURCE_DIR}/core/model/MeshStl.cpp
     ${PROJECT_SOURCE_DIR}/core/model/MeshDae.cpp
+    ${PROJECT_SOURCE_DIR}/core/model/MeshObj.cpp
     ${PROJECT_SOURCE_DIR}/core/model/UrdfLoader.cpp)
   target_include_directories(payload_fuzz_core PUBLIC ${PROJECT_SOURCE_DIR})
   target_include_directories(payload_fuzz_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})

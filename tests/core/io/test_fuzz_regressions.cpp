@@ -3,6 +3,8 @@
 // The raw inputs are also in tests/fuzz/regressions/<target>/ (run by fuzz_corpus_tests).
 #include "core/io/Project.hpp"
 #include "core/model/Mesh.hpp"
+#include "core/model/MeshDae.hpp"
+#include "core/model/MeshObj.hpp"
 #include "core/model/UrdfLoader.hpp"
 
 #include <gtest/gtest.h>
@@ -255,6 +257,43 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
   EXPECT_TRUE(
       payload::readMeshBuffer("<COLLADA><node>", "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
   EXPECT_EQ(error.rfind("DAE: not well-formed XML", 0), 0u) << error;
+}
+
+// fuzz_mesh (out of memory: 12 GB and 110 s for a 1.3 KB file): "&2" in a <p> index list.
+// TinyXML drops the unknown entity (the list reads "… 3 2 1 …") where Assimp's XML reader does
+// not, and Assimp then sizes its index buffers from garbage. An '&' that is not an XML entity
+// is refused before either parser runs.
+TEST(FuzzRegression, DaeWithAnUnknownEntityIsRefusedBeforeAssimp) {
+  const std::string saved = regression("mesh/oom-assimp-dae-unknown-entity-in-p.dae.txt");
+  std::string error;
+  EXPECT_TRUE(payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
+                  .vertices.empty());
+  EXPECT_EQ(error, "DAE: '&2 1 2 3</p>…' is not an XML entity (write & as &amp;)");
+  // The five entities and character references are still fine.
+  EXPECT_EQ(payload::daeProblem("<COLLADA><asset><title>a &amp; b &lt;c&gt; &quot;&apos; &#65;&#x42;</title>"
+                                "</asset></COLLADA>"),
+            "");
+  EXPECT_NE(payload::daeProblem("<COLLADA><asset><title>&#;</title></asset></COLLADA>"), "");
+  EXPECT_NE(payload::daeProblem("<COLLADA><asset><title>&#12</title></asset></COLLADA>"), "");
+}
+
+// fuzz_mesh (leak): an OBJ face that refers to a vertex not declared before it ("f 1 6 2" as
+// the first lines). Assimp 5.2 throws "vertex index out of range" and leaks what it had
+// built. Every face index is checked against the vertices declared so far, before Assimp.
+TEST(FuzzRegression, ObjFaceBeforeItsVerticesIsRefusedBeforeAssimp) {
+  const std::string saved = regression("mesh/leak-assimp-obj-face-before-vertices.obj.txt");
+  std::string error;
+  EXPECT_TRUE(payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "obj", Eigen::Vector3d::Ones(), &error)
+                  .vertices.empty());
+  EXPECT_EQ(error, "OBJ: line 2: face vertex '1' is not one of the 0 vertices declared before it");
+  // Indices 1-based, negative counted back, with texture and normal parts: a good quad loads.
+  const std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 -2//1 -1//1\n";
+  EXPECT_EQ(payload::objProblem(quad), "");
+  error.clear();
+  EXPECT_EQ(payload::readMeshBuffer(quad, "obj", Eigen::Vector3d::Ones(), &error).vertices.size(), 4u) << error;
+  EXPECT_NE(payload::objProblem("v 0 0 0\nf 1 0 1\n"), "");   // 0 is no index
+  EXPECT_NE(payload::objProblem("v 0 0 0\nf 1 -2 1\n"), "");  // before the first vertex
+  EXPECT_NE(payload::objProblem("v 0 0 0\nf 1 x 1\n"), "");   // not a number
 }
 
 }  // namespace
