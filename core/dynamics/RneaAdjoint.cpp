@@ -12,18 +12,53 @@ RneaAdjointData::RneaAdjointData(int n)
       momentBar(static_cast<std::size_t>(n)),
       positionBar(static_cast<std::size_t>(n)),
       rotationBar(static_cast<std::size_t>(n)),
-      unit(Eigen::VectorXd::Zero(n)) {}
+      unit(Eigen::VectorXd::Zero(n)),
+      body(static_cast<std::size_t>(n)),
+      wCrossH(static_cast<std::size_t>(n)),
+      IoW(static_cast<std::size_t>(n)),
+      wR(static_cast<std::size_t>(n)),
+      sqd(static_cast<std::size_t>(n)),
+      wPrevCrossP(static_cast<std::size_t>(n)),
+      aO(static_cast<std::size_t>(n)),
+      dRdq(static_cast<std::size_t>(n)) {}
 
 // Notation: x̄ = ∂ψ/∂x. For a triple product, c̄·(a × b) = a·(b × c̄) = b·(c̄ × a) gives
 // ā += b × c̄ and b̄ += c̄ × a; for y = Rᵀx, x̄ += R ȳ and R̄ += x ȳᵀ; for y = R x, x̄ += Rᵀȳ
 // and R̄ += ȳ xᵀ.
 namespace {
 
-// The reverse sweep for one μ, after rnea at (q, q̇, q̈) filled `data`; writes grad (2n).
+// The per-body quantities every sweep needs, after rnea at (q, q̇, q̈) filled `data`.
+void prepare(const DynamicsData<double>& data, RneaAdjointData& adj, const Eigen::VectorXd& q,
+             const Eigen::VectorXd& qd, double mp, const Eigen::Vector3d& gravity) {
+  using Eigen::Vector3d;
+  const int n = data.dof();
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const JointConstants& jc = data.chain.joints[k];
+    const BodyConstants& b = adj.body[k] = data.chain.body(i, mp);
+    const Vector3d& w = data.omega[k];
+    adj.wCrossH[k] = w.cross(b.h);
+    adj.IoW[k] = b.Io * w;
+    const Vector3d wPrev = i > 0 ? data.omega[k - 1] : Vector3d::Zero();
+    const Vector3d alPrev = i > 0 ? data.alpha[k - 1] : Vector3d::Zero();
+    const Vector3d aPrev = i > 0 ? data.accel[k - 1] : Vector3d(-gravity);
+    adj.wR[k] = data.Rrel[k].transpose() * wPrev;
+    adj.sqd[k] = jc.axis * qd(i);
+    const Vector3d& p = jc.prismatic ? data.prel[k] : jc.p0;
+    adj.wPrevCrossP[k] = wPrev.cross(p);
+    adj.aO[k] = aPrev + alPrev.cross(p) + wPrev.cross(adj.wPrevCrossP[k]);
+    if (jc.prismatic) {
+      adj.dRdq[k].setZero();  // R constant
+    } else {
+      adj.dRdq[k] = std::cos(q(i)) * jc.A1 + std::sin(q(i)) * jc.A2;
+    }
+  }
+}
+
+// The reverse sweep for one μ, after rnea and prepare at (q, q̇, q̈); writes grad (2n).
 template <class Grad>
-void adjointSweep(const DynamicsData<double>& data, RneaAdjointData& adj, const Eigen::VectorXd& q,
-                  const Eigen::VectorXd& qd, double mp, const Eigen::Vector3d& gravity,
-                  const Eigen::VectorXd& mu, Grad&& grad) {
+void adjointSweep(const DynamicsData<double>& data, RneaAdjointData& adj, const Eigen::VectorXd& mu,
+                  Grad&& grad) {
   using Eigen::Matrix3d;
   using Eigen::Vector3d;
   const int n = data.dof();
@@ -44,7 +79,7 @@ void adjointSweep(const DynamicsData<double>& data, RneaAdjointData& adj, const 
       const Vector3d& p = jc.prismatic ? data.prel[k] : jc.p0;
       const Vector3d& FbarParent = adj.forceBar[k - 1];
       const Vector3d& NbarParent = adj.momentBar[k - 1];
-      const Vector3d f = R * data.force[k];                  // N, parent frame
+      const Vector3d f = R * data.force[k];                    // N, parent frame
       const Vector3d fbar = FbarParent + NbarParent.cross(p);  // F_{i−1} += f; N_{i−1} += p × f
       Fbar += R.transpose() * fbar;
       Nbar += R.transpose() * NbarParent;
@@ -61,7 +96,7 @@ void adjointSweep(const DynamicsData<double>& data, RneaAdjointData& adj, const 
   for (int i = n - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
     const JointConstants& jc = joints[k];
-    const BodyConstants b = data.chain.body(i, mp);
+    const BodyConstants& b = adj.body[k];
     const Vector3d& w = data.omega[k];
     const Vector3d& Fbar = adj.forceBar[k];
     const Vector3d& Nbar = adj.momentBar[k];
@@ -69,12 +104,12 @@ void adjointSweep(const DynamicsData<double>& data, RneaAdjointData& adj, const 
     // F = m a + α × h + ω × (ω × h)
     abar += b.m * Fbar;
     albar += b.h.cross(Fbar);
-    const Vector3d u = w.cross(b.h);
+    const Vector3d& u = adj.wCrossH[k];
     const Vector3d ubar = Fbar.cross(w);
     wbar += u.cross(Fbar) + b.h.cross(ubar);
     // N = Io α + ω × (Io ω) + h × a
     albar += b.Io.transpose() * Nbar;
-    const Vector3d v = b.Io * w;
+    const Vector3d& v = adj.IoW[k];
     wbar += v.cross(Nbar) + b.Io.transpose() * Nbar.cross(w);
     abar += Nbar.cross(b.h);
 
@@ -82,9 +117,8 @@ void adjointSweep(const DynamicsData<double>& data, RneaAdjointData& adj, const 
     const Matrix3d& R = data.Rrel[k];
     const Vector3d wPrev = i > 0 ? data.omega[k - 1] : Vector3d::Zero();
     const Vector3d alPrev = i > 0 ? data.alpha[k - 1] : Vector3d::Zero();
-    const Vector3d aPrev = i > 0 ? data.accel[k - 1] : Vector3d(-gravity);
-    const Vector3d wR = R.transpose() * wPrev;
-    const Vector3d sqd = jc.axis * qd(i);
+    const Vector3d& wR = adj.wR[k];
+    const Vector3d& sqd = adj.sqd[k];
     Vector3d wRbar, alRbar, aRbar;
     if (jc.prismatic) {
       // a = Rᵀ aO + 2 wR × sqd + axis q̈_i, ω = wR, α = Rᵀ alPrev
@@ -101,8 +135,8 @@ void adjointSweep(const DynamicsData<double>& data, RneaAdjointData& adj, const 
     }
     // aO = aPrev + alPrev × p + wPrev × (wPrev × p), the origin's acceleration (parent frame)
     const Vector3d& p = jc.prismatic ? data.prel[k] : jc.p0;
-    const Vector3d z = wPrev.cross(p);
-    const Vector3d aO = aPrev + alPrev.cross(p) + wPrev.cross(z);
+    const Vector3d& z = adj.wPrevCrossP[k];
+    const Vector3d& aO = adj.aO[k];
     Matrix3d& Rbar = adj.rotationBar[k];
     Rbar += wPrev * wRbar.transpose() + alPrev * alRbar.transpose() + aO * aRbar.transpose();
     Vector3d wPrevBar = R * wRbar;
@@ -116,12 +150,7 @@ void adjointSweep(const DynamicsData<double>& data, RneaAdjointData& adj, const 
     pbar += zbar.cross(wPrev);
 
     // q_i: R(q) = A0 + sin q·A1 + (1 − cos q)·A2 (revolute); p(q) = p0 + q·pAxis (prismatic).
-    if (jc.prismatic) {
-      grad(i) = jc.pAxis.dot(pbar);
-    } else {
-      const double s = std::sin(q(i)), c = std::cos(q(i));
-      grad(i) = Rbar.cwiseProduct(c * jc.A1 + s * jc.A2).sum();
-    }
+    grad(i) = jc.prismatic ? jc.pAxis.dot(pbar) : Rbar.cwiseProduct(adj.dRdq[k]).sum();
     wbarNext = wPrevBar;
     albarNext = alPrevBar;
     abarNext = aObar;  // aPrev enters aO with unit weight
@@ -132,20 +161,23 @@ void checkSizes(const DynamicsData<double>& data, const RneaAdjointData& adj, co
                 const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) {
   const int n = data.dof();
   if (q.size() != n || qd.size() != n || qdd.size() != n || static_cast<int>(adj.forceBar.size()) != n)
-    throw std::invalid_argument("rnea adjoint: q, qd, qdd and the adjoint data must have one entry per joint");
+    throw std::invalid_argument(
+        "rnea adjoint: q, qd, qdd and the adjoint data must have one entry per joint");
 }
 
 }  // namespace
 
 double rneaGradient(const RobotModel& model, DynamicsData<double>& data, RneaAdjointData& adj,
-                    const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, double mp,
-                    const Eigen::Vector3d& gravity, const Eigen::VectorXd& mu, Eigen::VectorXd& grad) {
+                    const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                    double mp, const Eigen::Vector3d& gravity, const Eigen::VectorXd& mu,
+                    Eigen::VectorXd& grad) {
   checkSizes(data, adj, q, qd, qdd);
   const int n = data.dof();
   if (mu.size() != n) throw std::invalid_argument("rneaGradient: mu must have one entry per joint");
   rnea<double>(model, data, q, qd, qdd, mp, gravity);
   if (grad.size() != 2 * n) grad.resize(2 * n);
-  adjointSweep(data, adj, q, qd, mp, gravity, mu, grad);
+  prepare(data, adj, q, qd, mp, gravity);
+  adjointSweep(data, adj, mu, grad);
   return mu.dot(data.tau);
 }
 
@@ -156,11 +188,12 @@ void rneaJacobianReverse(const RobotModel& model, DynamicsData<double>& data, Rn
   const int n = data.dof();
   rnea<double>(model, data, q, qd, qdd, mp, gravity);
   if (dtau_dX.rows() != n || dtau_dX.cols() != 2 * n) dtau_dX.resize(n, 2 * n);
+  prepare(data, adj, q, qd, mp, gravity);
   Eigen::VectorXd& unit = adj.unit;
   for (int i = 0; i < n; ++i) {
     unit.setZero();
     unit(i) = 1.0;  // row i: the gradient of τ_i
-    adjointSweep(data, adj, q, qd, mp, gravity, unit, dtau_dX.row(i).transpose());
+    adjointSweep(data, adj, unit, dtau_dX.row(i).transpose());
   }
 }
 

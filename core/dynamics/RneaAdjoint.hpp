@@ -19,13 +19,20 @@ struct RneaAdjointData {
   std::vector<Eigen::Vector3d> positionBar;          // of p_i (body origin in the parent)
   std::vector<Eigen::Matrix3d> rotationBar;          // of R_i (parent ← body)
   Eigen::VectorXd unit;                              // e_i for rneaJacobianReverse
+  // What every sweep after one RNEA pass shares, per body (computed once per pass): its
+  // inertia with the payload, ω × h, Io ω, wR = Rᵀ ω_parent, axis·q̇, ω_parent × p, the
+  // origin's acceleration aO (parent frame) and dR/dq.
+  std::vector<BodyConstants> body;
+  std::vector<Eigen::Vector3d> wCrossH, IoW, wR, sqd, wPrevCrossP, aO;
+  std::vector<Eigen::Matrix3d> dRdq;
 };
 
 // grad (2n) = [∂ψ/∂q; ∂ψ/∂q̇], ψ = μᵀ τ for the chain with payload mp (kg) under `gravity`
 // (m/s², world); returns ψ. Runs rnea on `data` first (its quantities are the sweep's).
 double rneaGradient(const RobotModel& model, DynamicsData<double>& data, RneaAdjointData& adjoint,
-                    const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, double mp,
-                    const Eigen::Vector3d& gravity, const Eigen::VectorXd& mu, Eigen::VectorXd& grad);
+                    const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                    double mp, const Eigen::Vector3d& gravity, const Eigen::VectorXd& mu,
+                    Eigen::VectorXd& grad);
 
 // The whole ∂τ/∂[q; q̇] (n × 2n) at fixed q̈: one RNEA pass, then one reverse sweep per row
 // (row i is the gradient of τ_i). The same numbers as forward-mode AD, to round-off.
