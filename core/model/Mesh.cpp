@@ -178,8 +178,8 @@ void setError(std::string* error, const std::string& text) {
   if (error) *error = text;
 }
 
-// Lower-case extension without the dot; "" if the format is not one of STL, OBJ, DAE (only
-// these three importers of Assimp are ever run on a file).
+// Lower-case extension without the dot; "" if the format is not one of STL, OBJ, DAE (STL and
+// OBJ are read by our own code; of Assimp's importers only Collada is ever run on a file).
 std::string meshFormat(std::string extension) {
   if (!extension.empty() && extension.front() == '.') extension.erase(0, 1);
   std::transform(extension.begin(), extension.end(), extension.begin(),
@@ -258,13 +258,16 @@ Assimp::Importer& threadImporter() {
   return importer;
 }
 
-// STL through our own reader (core/model/MeshStl.hpp), welded like the Assimp path.
-TriangleMesh stlMesh(std::string_view bytes, const std::string& source, const Eigen::Vector3d& scale,
-                     std::string* error, std::size_t vertexCap) {
+// STL and OBJ through our own readers (core/model/MeshStl.hpp, MeshObj.hpp), welded like the
+// Assimp path.
+TriangleMesh ownReaderMesh(std::string_view bytes, const std::string& format, const std::string& source,
+                           const Eigen::Vector3d& scale, std::string* error, std::size_t vertexCap) {
   TriangleMesh mesh;
   mesh.source = source;
   std::string problem;
-  if (!parseStl(bytes, scale.cast<float>(), vertexCap, mesh, problem)) {
+  const bool ok = format == "stl" ? parseStl(bytes, scale.cast<float>(), vertexCap, mesh, problem)
+                                  : parseObj(bytes, scale.cast<float>(), vertexCap, mesh, problem);
+  if (!ok) {
     setError(error, problem);
     mesh.vertices.clear();
     mesh.triangles.clear();
@@ -317,13 +320,18 @@ TriangleMesh readMeshFile(const std::string& path, const Eigen::Vector3d& scale,
       setError(error, "cannot read mesh: read error");
       return refused;
     }
-    return stlMesh(bytes.str(), path, scale, error, vertexCap);
+    return ownReaderMesh(bytes.str(), format, path, scale, error, vertexCap);
   }
-  if (format == "dae" || format == "obj") {
+  {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
-    const std::string problem = format == "dae" ? daeProblem(text.str()) : objProblem(text.str());
+    if (!in) {
+      setError(error, "cannot read mesh: read error");
+      return refused;
+    }
+    if (format == "obj") return ownReaderMesh(text.str(), format, path, scale, error, vertexCap);
+    const std::string problem = daeProblem(text.str());  // DAE: checked, then read by Assimp
     if (!problem.empty()) {
       setError(error, problem);
       return refused;
@@ -355,9 +363,10 @@ TriangleMesh readMeshBuffer(const std::string& bytes, const std::string& extensi
     setError(error, "cannot read mesh: no data");
     return refused;
   }
-  if (format == "stl") return stlMesh(bytes, refused.source, scale, error, vertexCap);
-  if (format == "dae" || format == "obj") {
-    const std::string problem = format == "dae" ? daeProblem(bytes) : objProblem(bytes);
+  if (format == "stl" || format == "obj")
+    return ownReaderMesh(bytes, format, refused.source, scale, error, vertexCap);
+  {
+    const std::string problem = daeProblem(bytes);  // DAE: checked, then read by Assimp
     if (!problem.empty()) {
       setError(error, problem);
       return refused;

@@ -1,9 +1,9 @@
 #pragma once
 
-// Visual geometry of an arm, for drawing: the URDF <visual> elements loaded (STL, OBJ, DAE
-// through Assimp; box, cylinder, sphere tessellated) and expressed in the frame of the
-// moving body each link was merged into. A mesh that cannot be used is a warning and a
-// fallback shape, never an exception.
+// Visual geometry of an arm, for drawing: the URDF <visual> elements loaded (STL and OBJ by
+// our own readers, DAE through Assimp; box, cylinder, sphere tessellated) and expressed in
+// the frame of the moving body each link was merged into. A mesh that cannot be used is a
+// warning and a fallback shape, never an exception.
 
 #include "core/io/InputLimits.hpp"
 #include "core/model/RobotModel.hpp"

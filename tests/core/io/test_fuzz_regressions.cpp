@@ -7,9 +7,13 @@
 #include "core/model/MeshObj.hpp"
 #include "core/model/UrdfLoader.hpp"
 
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
 #include <gtest/gtest.h>
+#include <assimp/Importer.hpp>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -266,8 +270,9 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
 TEST(FuzzRegression, DaeWithAnUnknownEntityIsRefusedBeforeAssimp) {
   const std::string saved = regression("mesh/oom-assimp-dae-unknown-entity-in-p.dae.txt");
   std::string error;
-  EXPECT_TRUE(payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
-                  .vertices.empty());
+  EXPECT_TRUE(
+      payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
+          .vertices.empty());
   EXPECT_EQ(error, "DAE: '&2 1 2 3</p>…' is not an XML entity (write & as &amp;)");
   // The five entities and character references are still fine.
   EXPECT_EQ(payload::daeProblem("<COLLADA><asset><title>a &amp; b &lt;c&gt; &quot;&apos; &#65;&#x42;</title>"
@@ -283,17 +288,121 @@ TEST(FuzzRegression, DaeWithAnUnknownEntityIsRefusedBeforeAssimp) {
 TEST(FuzzRegression, ObjFaceBeforeItsVerticesIsRefusedBeforeAssimp) {
   const std::string saved = regression("mesh/leak-assimp-obj-face-before-vertices.obj.txt");
   std::string error;
-  EXPECT_TRUE(payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "obj", Eigen::Vector3d::Ones(), &error)
-                  .vertices.empty());
+  EXPECT_TRUE(
+      payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "obj", Eigen::Vector3d::Ones(), &error)
+          .vertices.empty());
   EXPECT_EQ(error, "OBJ: line 2: face vertex '1' is not one of the 0 vertices declared before it");
   // Indices 1-based, negative counted back, with texture and normal parts: a good quad loads.
   const std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 -2//1 -1//1\n";
   EXPECT_EQ(payload::objProblem(quad), "");
   error.clear();
-  EXPECT_EQ(payload::readMeshBuffer(quad, "obj", Eigen::Vector3d::Ones(), &error).vertices.size(), 4u) << error;
+  EXPECT_EQ(payload::readMeshBuffer(quad, "obj", Eigen::Vector3d::Ones(), &error).vertices.size(), 4u)
+      << error;
   EXPECT_NE(payload::objProblem("v 0 0 0\nf 1 0 1\n"), "");   // 0 is no index
   EXPECT_NE(payload::objProblem("v 0 0 0\nf 1 -2 1\n"), "");  // before the first vertex
   EXPECT_NE(payload::objProblem("v 0 0 0\nf 1 x 1\n"), "");   // not a number
+}
+
+// OBJ is read by our own reader (core/model/MeshObj.cpp), no longer by Assimp: Assimp 5.2's OBJ
+// importer leaked (above) and fills a 16 MiB line cache for every file (48 MB written per
+// file; most of fuzz_mesh's time). Assimp's OBJ importer is the independent expectation here:
+// the same triangles (as position triples, from their smallest corner, winding kept) for
+// files it reads, including quads, a concave quad, negative and v/vt/vn indices, homogeneous
+// and coloured vertices, comments, groups, materials, points, lines and continued lines.
+using Triangle = std::array<std::array<float, 3>, 3>;
+
+std::vector<Triangle> canonical(std::vector<Triangle> triangles) {
+  for (auto& t : triangles) std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  std::sort(triangles.begin(), triangles.end());
+  return triangles;
+}
+
+std::vector<Triangle> trianglesOf(const payload::TriangleMesh& mesh) {
+  std::vector<Triangle> out;
+  for (const auto& t : mesh.triangles) {
+    Triangle tri;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3f& v = mesh.vertices[t[k]];
+      tri[k] = {v.x(), v.y(), v.z()};
+    }
+    out.push_back(tri);
+  }
+  return canonical(out);
+}
+
+std::vector<Triangle> assimpTriangles(const std::string& obj) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFileFromMemory(
+      obj.data(), obj.size(),
+      aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices, "obj");
+  EXPECT_NE(scene, nullptr) << importer.GetErrorString();
+  std::vector<Triangle> out;
+  for (unsigned m = 0; scene && m < scene->mNumMeshes; ++m) {
+    const aiMesh* part = scene->mMeshes[m];
+    for (unsigned f = 0; f < part->mNumFaces; ++f) {
+      if (part->mFaces[f].mNumIndices != 3) continue;
+      Triangle tri;
+      for (int k = 0; k < 3; ++k) {
+        const aiVector3D& v = part->mVertices[part->mFaces[f].mIndices[k]];
+        tri[k] = {v.x, v.y, v.z};
+      }
+      out.push_back(tri);
+    }
+  }
+  return canonical(out);
+}
+
+std::string sourceFile(const std::string& path) {
+  std::ifstream in(std::string(PAYLOAD_SOURCE_DIR) + "/" + path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_FALSE(text.str().empty()) << path;
+  return text.str();
+}
+
+TEST(FuzzRegression, ObjReaderGivesAssimpsTrianglesWithoutAssimp) {
+  const std::vector<std::string> files = {
+      sourceFile("models/twolink/meshes/base.obj"),
+      sourceFile("tests/core/data/packages/fixture_pkg/meshes/cube.obj"),
+      // quads with v/vt/vn and v//vn words, negative indices, groups, materials, smoothing
+      "mtllib none.mtl\no part\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 2\nvt 0 0\nvn 0 0 1\n"
+      "g top\nusemtl red\ns 1\nf 1/1/1 2/1/1 3/1/1 4/1/1\nf -5//1 -4//1 -1//1\n",
+      // a concave quad (the corner (0.3, 0.3) is reflex): split there, not at the first corner
+      "v 0 0 0\nv 1 0 0\nv 0.3 0.3 0\nv 0 1 0\nf 1 2 3 4\nf 2 3 4 1\nf 3 4 1 2\n",
+      // homogeneous (w) and coloured vertices, a comment after data, points and lines skipped
+      "# header\nv 2 4 6 2\nv 1 0 0 0.5 0.5 0.5\nv 0 1 0 # a comment\nf 1 2 3\nl 1 2\np 3\nf 1 2\n",
+      // a line continued with a backslash, CRLF line ends, tabs
+      "v 0 0 0\r\nv\t1 0 0\r\nv 0 1 0\r\nf 1 \\\r\n 2 3\r\n",
+  };
+  for (const std::string& obj : files) {
+    std::string error;
+    const payload::TriangleMesh mesh = payload::readMeshBuffer(obj, "obj", Eigen::Vector3d::Ones(), &error);
+    EXPECT_EQ(error, "") << obj;
+    const auto ours = trianglesOf(mesh), theirs = assimpTriangles(obj);
+    EXPECT_FALSE(ours.empty()) << obj;
+    EXPECT_EQ(ours, theirs) << obj;
+  }
+  // The concave quad: its two triangles cover its area 0.3 m² (shoelace), never more.
+  std::string error;
+  const payload::TriangleMesh concave = payload::readMeshBuffer(
+      "v 0 0 0\nv 1 0 0\nv 0.3 0.3 0\nv 0 1 0\nf 1 2 3 4\n", "obj", Eigen::Vector3d::Ones(), &error);
+  double area = 0.0;  // m²
+  for (const auto& t : concave.triangles) {
+    const Eigen::Vector3f a = concave.vertices[t[0]], b = concave.vertices[t[1]], c = concave.vertices[t[2]];
+    area += 0.5 * (b - a).cross(c - a).norm();
+  }
+  EXPECT_NEAR(area, 0.3, 1e-6);
+  // Refused with the line named: a vertex of 2 or 5 numbers, w = 0, a word that is no number.
+  EXPECT_EQ(payload::objProblem("v 0 0\n"), "OBJ: line 1: a vertex needs 3, 4 or 6 finite numbers, has 2");
+  EXPECT_EQ(payload::objProblem("v 0 0 0\nv 0 0 0 1 1\n"),
+            "OBJ: line 2: a vertex needs 3, 4 or 6 finite numbers, has 5");
+  EXPECT_EQ(payload::objProblem("v 1 1 1 0\n"), "OBJ: line 1: a vertex with w = 0");
+  EXPECT_EQ(payload::objProblem("v 1 nan 1\n"),
+            "OBJ: line 1: a vertex needs 3, 4 or 6 finite numbers ('nan')");
+  // The vertex cap counts declared vertices, while reading.
+  error.clear();
+  EXPECT_TRUE(payload::readMeshBuffer(files[0], "obj", Eigen::Vector3d::Ones(), &error, 7).vertices.empty());
+  EXPECT_EQ(error, "mesh has more vertices than the cap of 7");
 }
 
 }  // namespace
