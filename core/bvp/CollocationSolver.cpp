@@ -77,6 +77,7 @@ class Solver {
   Clock::time_point start_ = Clock::now();
   BvpStatus stopReason_ = BvpStatus::Converged;
   double lastResidual_ = -1.0;
+  bool slopesAtY_ = false;  // after newton(): the system's last evaluation was at the iterate
 };
 
 bool Solver::shouldStop() {
@@ -118,6 +119,7 @@ Solver::NewtonOutcome Solver::newton(CollocationSystem& system, Eigen::MatrixXd&
   Eigen::VectorXd residual, trialResidual, step, next;
   Eigen::MatrixXd trial(Y.rows(), Y.cols());
   bool reuse = false;  // step holds the simplified-Newton correction at Y
+  slopesAtY_ = false;
   for (int k = 0; k < options_.maxNewtonPerMesh; ++k) {
     if (shouldStop()) return NewtonOutcome::Stop;
     const bool oldJacobian = reuse;
@@ -133,6 +135,7 @@ Solver::NewtonOutcome Solver::newton(CollocationSystem& system, Eigen::MatrixXd&
     const double stepNorm2 = scaledSquaredNorm(step, scale);
     const double correction = scaledMax(step, scale);
     ++stats_.newtonIterations;
+    slopesAtY_ = false;
     if (correction < tolerance) {
       // Already converged: the full step is below the tolerance (a line search would only
       // compare round-off).
@@ -173,6 +176,8 @@ Solver::NewtonOutcome Solver::newton(CollocationSystem& system, Eigen::MatrixXd&
       trial = Y + alpha * Eigen::Map<const Eigen::MatrixXd>(step.data(), d, Y.cols());
     }
     Y = trial;
+    // The system's slopes are those of its last evaluation: at Y when the trial was accepted.
+    slopesAtY_ = accepted;
     report(meshIteration, alpha * correction, system.mesh(), Y);
     // Converged when the correction that remains after the step (the simplified-Newton
     // correction the line search computed with this Jacobian) is below the tolerance;
@@ -236,9 +241,10 @@ BvpSolution Solver::run(Eigen::VectorXd t, Eigen::MatrixXd Y) {
       return finish(BvpStatus::SingularJacobian, "not converged: the collocation Jacobian is singular", t, Y,
                     system->slopes());
     }
-    // Slopes at the current iterate for the interpolant.
+    // Slopes at the current iterate for the interpolant (already there when Newton ended on
+    // an accepted trial, whose evaluation was at the iterate).
     Eigen::VectorXd residual;
-    if (!system->evaluate(Y, residual, false)) {
+    if (!slopesAtY_ && !system->evaluate(Y, residual, false)) {
       return finish(BvpStatus::NonFinite, "not converged: non-finite values in the collocation equations", t,
                     Y, system->slopes());
     }

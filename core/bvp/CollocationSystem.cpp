@@ -5,14 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-// LAPACK: banded LU with partial pivoting and its solve (Fortran interface).
-extern "C" {
-void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab, int* ipiv,
-             int* info);
-void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, const int* nrhs, const double* ab,
-             const int* ldab, const int* ipiv, double* b, const int* ldb, int* info, std::size_t transLength);
-}
-
 namespace payload::bvp {
 
 CollocationSystem::CollocationSystem(BvpProblem& problem, const Eigen::VectorXd& t)
@@ -28,6 +20,8 @@ CollocationSystem::CollocationSystem(BvpProblem& problem, const Eigen::VectorXd&
   fBuffer_.resize(d_);
   gBuffer_.resize(d_);
   matrix_.resize(d_ * n, d_ * n);
+  blockLeft_.resize(d_, d_);
+  blockRight_.resize(d_, d_);
 }
 
 bool CollocationSystem::evaluate(const Eigen::MatrixXd& Y, Eigen::VectorXd& residual, bool jacobian) {
@@ -85,52 +79,44 @@ bool CollocationSystem::separatedBoundaryConditions() {
   bcRowOrder_ = left;
   bcRowOrder_.insert(bcRowOrder_.end(), right.begin(), right.end());
   leftRows_ = static_cast<int>(left.size());
-  kl_ = leftRows_ + d_ - 1;
-  ku_ = 2 * d_ - 1 - leftRows_;
-  ldab_ = 2 * kl_ + ku_ + 1;
-  const int size = d_ * nodes();
-  band_.assign(static_cast<size_t>(ldab_) * static_cast<size_t>(size), 0.0);
-  pivots_.assign(static_cast<size_t>(size), 0);
+  staircase_.resize(d_, leftRows_, nodes() - 1);
   return true;
 }
 
 bool CollocationSystem::factorBanded() {
   const int n = nodes();
-  const int size = d_ * n;
-  std::fill(band_.begin(), band_.end(), 0.0);
-  // Element (row, col) of the reordered matrix sits at band_[kl + ku + row − col + col·ldab].
-  auto at = [&](int row, int col) -> double& {
-    return band_[static_cast<size_t>(kl_ + ku_ + row - col) +
-                 static_cast<size_t>(col) * static_cast<size_t>(ldab_)];
-  };
+  Eigen::MatrixXd& Ga = boundaryLeft_;
+  Eigen::MatrixXd& Gb = boundaryRight_;
+  Ga.resize(leftRows_, d_);
+  Gb.resize(d_ - leftRows_, d_);
   for (int k = 0; k < d_; ++k) {
     const int source = bcRowOrder_[static_cast<size_t>(k)];
-    const bool atStart = k < leftRows_;
-    const int row = atStart ? k : leftRows_ + d_ * (n - 1) + (k - leftRows_);
-    const int col0 = atStart ? 0 : d_ * (n - 1);
-    const Eigen::MatrixXd& block = atStart ? dgA_ : dgB_;
-    for (int c = 0; c < d_; ++c) at(row, col0 + c) = block(source, c);
-  }
-  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(d_, d_);
-  Eigen::MatrixXd left(d_, d_), right(d_, d_);
-  for (int i = 0; i + 1 < n; ++i) {
-    const double h = t_(i + 1) - t_(i);
-    left.noalias() = -I - (h / 6.0) * (J_[i] + 2.0 * Jmid_[i] * (I + (h / 4.0) * J_[i]));
-    right.noalias() = I - (h / 6.0) * (J_[i + 1] + 2.0 * Jmid_[i] * (I - (h / 4.0) * J_[i + 1]));
-    const int row0 = leftRows_ + d_ * i;
-    for (int c = 0; c < d_; ++c) {
-      for (int r = 0; r < d_; ++r) {
-        at(row0 + r, d_ * i + c) = left(r, c);
-        at(row0 + r, d_ * (i + 1) + c) = right(r, c);
-      }
+    if (k < leftRows_) {
+      Ga.row(k) = dgA_.row(source);
+    } else {
+      Gb.row(k - leftRows_) = dgB_.row(source);
     }
   }
-  for (double v : band_) {
-    if (!std::isfinite(v)) return false;
+  staircase_.setBoundary(Ga, Gb);
+  // The blocks of assemble(), expanded so that the two products are the only matrix
+  // products (coefficient-wise: d is small, Eigen's blocked kernel costs more than it saves):
+  //   ∂Φ_i/∂y_i     = −I − h/6 J_i     − h/3 J_mid − h²/12 J_mid J_i
+  //   ∂Φ_i/∂y_{i+1} =  I − h/6 J_{i+1} − h/3 J_mid + h²/12 J_mid J_{i+1}
+  Eigen::MatrixXd& left = blockLeft_;
+  Eigen::MatrixXd& right = blockRight_;
+  for (int i = 0; i + 1 < n; ++i) {
+    const double h = t_(i + 1) - t_(i);
+    left.noalias() = Jmid_[i].lazyProduct(J_[i]);
+    left *= -h * h / 12.0;
+    left.noalias() -= (h / 6.0) * J_[i] + (h / 3.0) * Jmid_[i];
+    left.diagonal().array() -= 1.0;
+    right.noalias() = Jmid_[i].lazyProduct(J_[i + 1]);
+    right *= h * h / 12.0;
+    right.noalias() -= (h / 6.0) * J_[i + 1] + (h / 3.0) * Jmid_[i];
+    right.diagonal().array() += 1.0;
+    staircase_.setInterval(i, left, right);
   }
-  int info = 0;
-  dgbtrf_(&size, &size, &kl_, &ku_, band_.data(), &ldab_, pivots_.data(), &info);
-  return info == 0;
+  return staircase_.factor();  // false on a value that is not finite, too
 }
 
 Eigen::VectorXd CollocationSystem::solve(const Eigen::VectorXd& b) const {
@@ -138,15 +124,13 @@ Eigen::VectorXd CollocationSystem::solve(const Eigen::VectorXd& b) const {
   const int n = nodes();
   const int size = d_ * n;
   // Residual order [g; Φ_0; …] → banded row order [g at t_0; Φ_0; …; g at t_N].
-  Eigen::VectorXd x(size);
+  Eigen::VectorXd x(size);  // scratch: b in the staircase's row order
   for (int k = 0; k < leftRows_; ++k) x(k) = b(bcRowOrder_[static_cast<size_t>(k)]);
   x.segment(leftRows_, d_ * (n - 1)) = b.segment(d_, d_ * (n - 1));
   for (int k = leftRows_; k < d_; ++k) x(d_ * (n - 1) + k) = b(bcRowOrder_[static_cast<size_t>(k)]);
-  const char trans = 'N';
-  const int one = 1;
-  int info = 0;
-  dgbtrs_(&trans, &size, &kl_, &ku_, &one, band_.data(), &ldab_, pivots_.data(), x.data(), &size, &info, 1);
-  return x;
+  Eigen::VectorXd solution(size);
+  staircase_.solve(x.data(), solution.data());
+  return solution;
 }
 
 void CollocationSystem::assemble() {

@@ -9,13 +9,15 @@
 //
 // When every boundary condition involves only one end (separated conditions, as in the
 // optimal-control problems), the rows are reordered [g at t_0; Φ_0; …; Φ_{N−1}; g at t_N]
-// and the matrix is banded (bandwidths below d + p and 2d − p, p conditions at t_0):
-// it is factored by LAPACK's banded LU with partial pivoting (dgbtrf) in O(N d³).
+// and the matrix is a staircase of blocks, factored by StaircaseLu (the pivots of banded LU
+// with partial pivoting, without touching the zeros) in O(N d³).
 // Otherwise the general sparse LU is used.
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
+
+#include "core/bvp/StaircaseLu.hpp"
 
 #include <vector>
 
@@ -65,10 +67,10 @@ class CollocationSystem {
   // Banded path: bcRowOrder_ lists the boundary rows, those at t_0 first (p of them).
   bool banded_ = false;
   bool bandChecked_ = false;
-  int leftRows_ = 0, kl_ = 0, ku_ = 0, ldab_ = 0;
+  int leftRows_ = 0;
   std::vector<int> bcRowOrder_;
-  std::vector<double> band_;
-  std::vector<int> pivots_;
+  StaircaseLu staircase_;
+  Eigen::MatrixXd boundaryLeft_, boundaryRight_, blockLeft_, blockRight_;  // scratch
 };
 
 }  // namespace payload::bvp

@@ -33,8 +33,7 @@ void factorMassMatrix(const RobotModel& model, Impl& w, const Eigen::VectorXd& q
   if (w.massKey.matches(model, q, nullptr, mp)) return;
   w.massKey.model = nullptr;  // invalid until the factorisation succeeds
   crba(model, w.data, q, mp);
-  w.llt.compute(w.data.D);
-  if (w.llt.info() != Eigen::Success)
+  if (!w.llt.compute(w.data.D))
     throw ModelError("dynamics: the mass matrix of model '" + model.name +
                      "' is not positive definite (a body without mass or inertia?)");
   w.massKey.set(model, q, nullptr, mp);
@@ -57,9 +56,7 @@ void solveAcceleration(Impl& w, const Eigen::VectorXd& U, Eigen::VectorXd& qdd) 
 }
 
 void inverseMassMatrix(Impl& w, Eigen::MatrixXd& Z) {
-  ensureSize(Z, w.n, w.n);
-  Z.setIdentity();
-  w.llt.solveInPlace(Z);
+  w.llt.inverse(Z);
 }
 
 // ∂q̈/∂[q; q̇] at fixed U = −D⁻¹ ∂τ/∂[q; q̇] at fixed q̈ (differentiate RNEA(q, q̇, q̈(q, q̇)) = U).
@@ -126,6 +123,16 @@ void forwardDynamicsNZ(const RobotModel& model, DynamicsWorkspace& ws, const Eig
   N = -w.bias;  // Eq. 6: N = −D⁻¹ (C + G)
   w.llt.solveInPlace(N);
   inverseMassMatrix(w, Z);  // Eq. 6: Z = D⁻¹
+}
+
+void solveMassMatrix(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q, double mp,
+                     const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  Impl& w = ws.impl();
+  requireSize(q, w.n, "solveMassMatrix", "q");
+  requireSize(b, w.n, "solveMassMatrix", "b");
+  factorMassMatrix(model, w, q, mp);
+  x = b;  // sized n after the first call: no allocation
+  w.llt.solveInPlace(x);
 }
 
 void ForwardDynamicsDerivatives::resize(int n) {

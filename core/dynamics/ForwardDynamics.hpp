@@ -31,6 +31,11 @@ void forwardDynamics(const RobotModel& model, DynamicsWorkspace& ws, const Eigen
 void forwardDynamicsNZ(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                        const Eigen::VectorXd& qd, double mp, Eigen::VectorXd& N, Eigen::MatrixXd& Z);
 
+// x = D(q)⁻¹ b, e.g. Z λ2 of Eq. 21 (Z = D⁻¹) without forming Z. D(q) is factored once and
+// reused by the next call at the same q and mp.
+void solveMassMatrix(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q, double mp,
+                     const Eigen::VectorXd& b, Eigen::VectorXd& x);
+
 struct ForwardDynamicsDerivatives {
   Eigen::VectorXd qdd;       // q̈ = N + Z U
   Eigen::MatrixXd dqdd_dq;   // ∂q̈/∂q (n×n) at fixed U

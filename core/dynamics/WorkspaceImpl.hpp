@@ -5,8 +5,7 @@
 #include "core/dynamics/DerivativeEngine.hpp"
 #include "core/dynamics/DynamicsWorkspace.hpp"
 #include "core/dynamics/RneaAdjoint.hpp"
-
-#include <Eigen/Cholesky>
+#include "core/dynamics/SmallCholesky.hpp"
 
 #include <cmath>
 
@@ -35,7 +34,7 @@ struct DynamicsWorkspace::Impl {
 
   int n;
   DynamicsData<double> data;
-  Eigen::LLT<Eigen::MatrixXd> llt;  // of D(q)
+  SmallCholesky llt;  // of D(q)
   Eigen::VectorXd bias;             // C + G, N·m
   Eigen::VectorXd zero;
   Eigen::VectorXd mu;  // D⁻¹ λ2

@@ -8,6 +8,25 @@
 
 namespace payload {
 
+namespace {
+
+bool isDiagonal(const Eigen::MatrixXd& W) {
+  return (W - Eigen::MatrixXd(W.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0.0;
+}
+
+// out = W x, by the diagonal alone when W is diagonal (the usual penalty), without a
+// temporary.
+void weigh(const Eigen::MatrixXd& W, bool diagonal, const Eigen::VectorXd& x,
+           Eigen::Ref<Eigen::VectorXd> out) {
+  if (diagonal) {
+    out = W.diagonal().cwiseProduct(x);
+  } else {
+    out.noalias() = W * x;
+  }
+}
+
+}  // namespace
+
 HamiltonianSystem::HamiltonianSystem(const OptimalControlProblem& problem)
     : problem_(problem), n_(problem.dof()) {
   rho_ = problem_.R.diagonal().maxCoeff();
@@ -16,6 +35,9 @@ HamiltonianSystem::HamiltonianSystem(const OptimalControlProblem& problem)
   W2s_ = problem_.W2 / rho_;
   Rs_ = problem_.R / rho_;
   RsInverse_ = Rs_.inverse();
+  W1diagonal_ = isDiagonal(W1s_);
+  W2diagonal_ = isDiagonal(W2s_);
+  RsDiagonal_ = isDiagonal(RsInverse_);
   K1_ = problem_.K1();
   K2_ = problem_.K2();
   model_ = problem_.model;
@@ -26,9 +48,8 @@ HamiltonianSystem::HamiltonianSystem(const OptimalControlProblem& problem)
   }
   workspace_ = std::make_unique<DynamicsWorkspace>(*model_);
   terms_ = std::make_unique<CostateTerms>(n_);
-  for (Eigen::VectorXd* v : {&q_, &qd_, &nu1_, &nu2_, &N_, &a_, &U_, &Uplus_, &Uminus_, &Zn_, &dHdU_})
+  for (Eigen::VectorXd* v : {&q_, &qd_, &nu1_, &nu2_, &a_, &U_, &Uplus_, &Uminus_, &Zn_, &dHdU_})
     v->resize(n_);
-  Z_.resize(n_, n_);
   dU_.resize(n_, 4 * n_);
   dHdU_dy_.resize(n_, 4 * n_);
   saturated_.resize(n_);
@@ -41,10 +62,11 @@ void HamiltonianSystem::computeControl(const Eigen::VectorXd& q, const Eigen::Ve
   // Eq. 24: U± = ±K1 − K2 X2.
   Uplus_ = K1_ - K2_.cwiseProduct(qd);
   Uminus_ = -K1_ - K2_.cwiseProduct(qd);
-  // Eq. 21/23: the unconstrained minimiser −R⁻¹ Zᵀ λ2 (Z symmetric), clipped to the bounds.
-  forwardDynamicsNZ(*model_, *workspace_, q, qd, problem_.mp, N_, Z_);
-  Zn_.noalias() = Z_ * nu2;
-  a_.noalias() = -RsInverse_ * Zn_;
+  // Eq. 21/23: the unconstrained minimiser −R⁻¹ Zᵀ λ2 (Z = D⁻¹ symmetric), clipped to the
+  // bounds; Z λ2 by one solve with D's factor, which the costate terms then reuse.
+  solveMassMatrix(*model_, *workspace_, q, problem_.mp, nu2, Zn_);
+  weigh(RsInverse_, RsDiagonal_, Zn_, a_);
+  a_ *= -1.0;
   for (int i = 0; i < n_; ++i) {
     if (a_(i) > Uplus_(i)) {
       U_(i) = Uplus_(i);
@@ -79,8 +101,11 @@ void HamiltonianSystem::evaluate(double, const Eigen::VectorXd& y, Eigen::Vector
   f.segment(0, n) = qd_;
   f.segment(n, n) = c.qdd;
   // Eq. 20 (and 32): λ̇1 = −W1 X1 − (∂(N + Z U)/∂X1)ᵀ λ2,  λ̇2 = −W2 X2 − λ1 − (∂N/∂X2)ᵀ λ2.
-  f.segment(2 * n, n).noalias() = -W1s_ * q_ - c.g.head(n);
-  f.segment(3 * n, n).noalias() = -W2s_ * qd_ - nu1_ - c.g.tail(n);
+  weigh(W1s_, W1diagonal_, q_, f.segment(2 * n, n));
+  f.segment(2 * n, n) += c.g.head(n);
+  weigh(W2s_, W2diagonal_, qd_, f.segment(3 * n, n));
+  f.segment(3 * n, n) += nu1_ + c.g.tail(n);
+  f.segment(2 * n, 2 * n) *= -1.0;
   // Exact formulation: on a saturated component U_i = U±_i(X2), so −dH/dX2 gains
   // −(∂H/∂U_i)(∂U±_i/∂X2) = +K2_i (R U + Zᵀ λ2)_i.
   const bool exact = problem_.costates == CostateFormulation::Exact;
@@ -152,7 +177,10 @@ void HamiltonianSystem::boundary(const Eigen::VectorXd& ya, const Eigen::VectorX
 
 ControlValue HamiltonianSystem::control(const Eigen::VectorXd& y) {
   const int n = n_;
-  computeControl(y.segment(0, n), y.segment(n, n), y.segment(3 * n, n));
+  q_ = y.segment(0, n);
+  qd_ = y.segment(n, n);
+  nu2_ = y.segment(3 * n, n);
+  computeControl(q_, qd_, nu2_);
   return {U_, Uplus_, Uminus_, a_, saturated_};
 }
 

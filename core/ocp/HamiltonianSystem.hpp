@@ -58,12 +58,13 @@ class HamiltonianSystem : public bvp::BvpProblem {
   int n_;
   double rho_;
   Eigen::MatrixXd W1s_, W2s_, Rs_, RsInverse_;  // weights / ρ
+  bool W1diagonal_ = false, W2diagonal_ = false, RsDiagonal_ = false;  // W x by the diagonal
   Eigen::VectorXd K1_, K2_;
   std::unique_ptr<DynamicsWorkspace> workspace_;
   std::unique_ptr<CostateTerms> terms_;
   // Scratch.
-  Eigen::VectorXd q_, qd_, nu1_, nu2_, N_, a_, U_, Uplus_, Uminus_, Zn_, dHdU_;
-  Eigen::MatrixXd Z_, dU_, dHdU_dy_;
+  Eigen::VectorXd q_, qd_, nu1_, nu2_, a_, U_, Uplus_, Uminus_, Zn_, dHdU_;
+  Eigen::MatrixXd dU_, dHdU_dy_;
   Eigen::VectorXi saturated_;
 };
 

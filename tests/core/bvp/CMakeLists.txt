@@ -1,3 +1,4 @@
 payload_add_gtest(core_bvp_tests core
   test_collocation.cpp
+  test_staircase_lu.cpp
 )

@@ -1,0 +1,148 @@
+#include "core/bvp/StaircaseLu.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace payload::bvp {
+
+void StaircaseLu::resize(int d, int p, int intervals) {
+  d_ = d;
+  p_ = p;
+  intervals_ = intervals;
+  m_ = p + d;
+  panelSize_ = static_cast<size_t>(m_) * static_cast<size_t>(2 * d);
+  panels_.assign(panelSize_ * static_cast<size_t>(intervals), 0.0);
+  pivots_.assign(static_cast<size_t>(d) * static_cast<size_t>(intervals), 0);
+  Ga_.setZero(p, d);
+  last_.setZero(d, d);
+  lastPivots_.assign(static_cast<size_t>(d), 0);
+}
+
+void StaircaseLu::setBoundary(const Eigen::MatrixXd& Ga, const Eigen::MatrixXd& Gb) {
+  Ga_ = Ga;
+  last_.bottomRows(d_ - p_) = Gb;
+}
+
+void StaircaseLu::setInterval(int k, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
+  for (int c = 0; c < d_; ++c) {
+    for (int r = 0; r < d_; ++r) {
+      panel(k, p_ + r, c) = A(r, c);
+      panel(k, p_ + r, d_ + c) = B(r, c);
+    }
+  }
+}
+
+bool StaircaseLu::eliminate(double* a, int m, int cols, int columns, int* pivots) {
+  auto at = [&](int r, int c) -> double& { return a[static_cast<size_t>(c) * m + r]; };
+  for (int j = 0; j < columns; ++j) {
+    int pivot = j;
+    double largest = std::abs(at(j, j));
+    for (int r = j + 1; r < m; ++r) {
+      const double v = std::abs(at(r, j));
+      if (v > largest) {
+        largest = v;
+        pivot = r;
+      }
+    }
+    if (!(largest > 0.0) || !std::isfinite(largest)) return false;
+    pivots[j] = pivot;
+    if (pivot != j) {
+      for (int c = j; c < cols; ++c) std::swap(at(j, c), at(pivot, c));
+    }
+    const double inverse = 1.0 / at(j, j);
+    double* lcol = &at(0, j);
+    for (int r = j + 1; r < m; ++r) lcol[r] *= inverse;
+    for (int c = j + 1; c < cols; ++c) {
+      double* col = &at(0, c);
+      const double x = col[j];
+      if (x == 0.0) continue;
+      for (int r = j + 1; r < m; ++r) col[r] -= lcol[r] * x;
+    }
+  }
+  return true;
+}
+
+bool StaircaseLu::factor() {
+  const int d = d_, p = p_;
+  for (double v : panels_) {
+    if (!std::isfinite(v)) return false;
+  }
+  if (!Ga_.allFinite() || !last_.bottomRows(d - p).allFinite()) return false;
+  // Rows carried into panel k: for k = 0 the conditions at t_0 (on y_0 only).
+  for (int c = 0; c < d; ++c) {
+    for (int r = 0; r < p; ++r) {
+      panel(0, r, c) = Ga_(r, c);
+      panel(0, r, d + c) = 0.0;
+    }
+  }
+  for (int k = 0; k < intervals_; ++k) {
+    double* a = &panels_[static_cast<size_t>(k) * panelSize_];
+    if (!eliminate(a, m_, 2 * d, d, &pivots_[static_cast<size_t>(k) * d])) return false;
+    // The p rows below the pivots now vanish on y_k; their y_{k+1} part is carried on.
+    for (int c = 0; c < d; ++c) {
+      for (int r = 0; r < p; ++r) {
+        const double v = panel(k, d + r, d + c);
+        if (k + 1 < intervals_) {
+          panel(k + 1, r, c) = v;
+          panel(k + 1, r, d + c) = 0.0;
+        } else {
+          last_(r, c) = v;
+        }
+      }
+    }
+  }
+  if (intervals_ == 0) last_.topRows(p) = Ga_;
+  return eliminate(last_.data(), d, d, d, lastPivots_.data());
+}
+
+void StaircaseLu::solve(const double* b, double* x) const {
+  const int d = d_, p = p_, m = m_;
+  // Forward: the same interchanges and eliminations on b, panel by panel. z_k (the pivot
+  // rows' right-hand side) is kept in x's slot for y_k until the back substitution.
+  double w[256];  // m = p + d ≤ 2d = 256 for a 32-joint arm (d = 4n, InputLimits.hpp)
+  std::vector<double> heap;
+  double* work = w;
+  if (m > static_cast<int>(sizeof w / sizeof w[0])) {
+    heap.resize(static_cast<size_t>(m));
+    work = heap.data();
+  }
+  for (int r = 0; r < p; ++r) work[r] = b[r];
+  for (int k = 0; k < intervals_; ++k) {
+    for (int r = 0; r < d; ++r) work[p + r] = b[p + static_cast<size_t>(k) * d + r];
+    const int* pivots = &pivots_[static_cast<size_t>(k) * d];
+    for (int j = 0; j < d; ++j) {
+      if (pivots[j] != j) std::swap(work[j], work[pivots[j]]);
+      const double v = work[j];
+      for (int r = j + 1; r < m; ++r) work[r] -= panel(k, r, j) * v;
+    }
+    for (int r = 0; r < d; ++r) x[static_cast<size_t>(k) * d + r] = work[r];
+    for (int r = 0; r < p; ++r) work[r] = work[d + r];
+  }
+  // The final block: [carried rows; conditions at t_N] on y_N.
+  double* xN = x + static_cast<size_t>(intervals_) * d;
+  for (int r = 0; r < p; ++r) xN[r] = work[r];
+  for (int r = p; r < d; ++r) xN[r] = b[p + static_cast<size_t>(intervals_) * d + (r - p)];
+  for (int j = 0; j < d; ++j) {
+    if (lastPivots_[static_cast<size_t>(j)] != j) std::swap(xN[j], xN[lastPivots_[static_cast<size_t>(j)]]);
+    for (int r = j + 1; r < d; ++r) xN[r] -= last_(r, j) * xN[j];
+  }
+  for (int r = d - 1; r >= 0; --r) {
+    double s = xN[r];
+    for (int c = r + 1; c < d; ++c) s -= last_(r, c) * xN[c];
+    xN[r] = s / last_(r, r);
+  }
+  // Back substitution: U_k11 y_k = z_k − U_k12 y_{k+1}.
+  for (int k = intervals_ - 1; k >= 0; --k) {
+    double* xk = x + static_cast<size_t>(k) * d;
+    const double* xnext = xk + d;
+    for (int r = d - 1; r >= 0; --r) {
+      double s = xk[r];
+      for (int c = 0; c < d; ++c) s -= panel(k, r, d + c) * xnext[c];
+      for (int c = r + 1; c < d; ++c) s -= panel(k, r, c) * xk[c];
+      xk[r] = s / panel(k, r, r);
+    }
+  }
+}
+
+}  // namespace payload::bvp
