@@ -84,9 +84,11 @@ std::string daeProblem(const std::string& text) {
   TiXmlDocument document;
   document.Parse(text.c_str());
   if (document.Error()) return std::string("DAE: not well-formed XML: ") + document.ErrorDesc();
-  if (!document.FirstChildElement("COLLADA")) return "DAE: no <COLLADA> element";
+  const TiXmlElement* root = document.FirstChildElement("COLLADA");
+  if (!root) return "DAE: no <COLLADA> element";
   // Depth-first over every element, without recursion: number lists, ids and "#id" references.
   std::set<std::string> ids;
+  bool keyedWithoutId = false;  // a <visual_scene> or <library_nodes> <node> without id seen
   std::vector<std::pair<std::string, std::string>> references;  // (element, id referred to)
   for (const TiXmlNode* node = document.FirstChild(); node;) {
     if (const TiXmlElement* element = node->ToElement()) {
@@ -117,7 +119,22 @@ std::string daeProblem(const std::string& text) {
                  std::to_string(values) + " values";
         }
       }
-      if (const char* id = element->Attribute("id")) ids.insert(id);
+      // Libraries directly in <COLLADA> (the schema's place; Assimp 5.2 reads a nested library
+      // twice and leaks the visual scene it enters twice, found by fuzzing).
+      if (std::strncmp(element->Value(), "library_", 8) == 0 && node->Parent() != root)
+        return std::string("DAE: <") + element->Value() + "> inside <" + node->Parent()->Value() +
+               "> (libraries belong directly in <COLLADA>)";
+      // Ids are unique in a document (xs:ID). Assimp keys visual scenes and <library_nodes> nodes
+      // by id, a missing id as "", and leaks the one a repeated key replaces (fuzzing).
+      const char* id = element->Attribute("id");
+      if (id && !ids.insert(id).second)
+        return "DAE: id '" + std::string(id).substr(0, 40) + "' is defined twice";
+      const bool keyedById = std::strcmp(element->Value(), "visual_scene") == 0 ||
+                             (std::strcmp(element->Value(), "node") == 0 && node->Parent()->ToElement() &&
+                              std::strcmp(node->Parent()->Value(), "library_nodes") == 0);
+      if (keyedById && !id && std::exchange(keyedWithoutId, true))
+        return std::string("DAE: a second <visual_scene> or <library_nodes> <node> without an id (<") +
+               element->Value() + ">)";
       // Every <instance_*> names what it instances (instance_material by target, the rest by url).
       if (std::strncmp(element->Value(), "instance_", 9) == 0) {
         const char* needed = std::strcmp(element->Value(), "instance_material") == 0 ? "target" : "url";

@@ -303,6 +303,48 @@ TEST(FuzzRegression, ObjFaceBeforeItsVerticesIsRefusedBeforeAssimp) {
   EXPECT_NE(payload::objProblem("v 0 0 0\nf 1 x 1\n"), "");   // not a number
 }
 
+// fuzz_mesh (leak, finding 13): a <library_visual_scenes> inside a <visual_scene>. Assimp 5.2
+// keeps visual scenes and the nodes of <library_nodes> as owned pointers in one map keyed by id
+// (a missing id as ""), reads a nested library twice, and leaks the scene a repeated key
+// replaces; the same leak comes from a repeated id or two id-less scenes (each checked under
+// LeakSanitizer with fuzz_mesh before this check). Libraries must sit directly in <COLLADA>,
+// ids are unique (xs:ID) and at most one such element may lack an id.
+TEST(FuzzRegression, DaeVisualSceneEnteredTwiceIsRefusedBeforeAssimp) {
+  const std::string saved = regression("mesh/leak-assimp-dae-library-inside-visual-scene.dae.txt");
+  std::string error;
+  EXPECT_TRUE(
+      payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
+          .vertices.empty());
+  EXPECT_EQ(error,
+            "DAE: <library_visual_scenes> inside <visual_scene> (libraries belong directly in <COLLADA>)");
+  const std::string scene = "<scene><instance_visual_scene url=\"#scene\"/></scene></COLLADA>";
+  EXPECT_EQ(payload::daeProblem("<COLLADA><library_visual_scenes><visual_scene id=\"scene\"/>"
+                                "<visual_scene id=\"scene\"/></library_visual_scenes>" +
+                                scene),
+            "DAE: id 'scene' is defined twice");
+  EXPECT_EQ(payload::daeProblem("<COLLADA><library_visual_scenes><visual_scene id=\"scene\"/>"
+                                "</library_visual_scenes><library_visual_scenes><visual_scene id=\"scene\"/>"
+                                "</library_visual_scenes>" +
+                                scene),
+            "DAE: id 'scene' is defined twice");
+  EXPECT_EQ(
+      payload::daeProblem("<COLLADA><library_nodes><node id=\"n\"/><node id=\"n\"/></library_nodes>"
+                          "<library_visual_scenes><visual_scene id=\"scene\"/></library_visual_scenes>" +
+                          scene),
+      "DAE: id 'n' is defined twice");
+  EXPECT_EQ(payload::daeProblem("<COLLADA><library_visual_scenes><visual_scene/><visual_scene/>"
+                                "<visual_scene id=\"scene\"/></library_visual_scenes>" +
+                                scene),
+            "DAE: a second <visual_scene> or <library_nodes> <node> without an id (<visual_scene>)");
+  // Still fine: one id-less scene, nodes without ids inside a scene, distinct ids.
+  EXPECT_EQ(
+      payload::daeProblem("<COLLADA><library_nodes><node id=\"n\"/><node id=\"k\"/></library_nodes>"
+                          "<library_visual_scenes><visual_scene/><visual_scene id=\"scene\"><node/><node/>"
+                          "</visual_scene></library_visual_scenes>" +
+                          scene),
+      "");
+}
+
 // OBJ is read by our own reader (core/model/MeshObj.cpp), no longer by Assimp: Assimp 5.2's OBJ
 // importer leaked (above) and fills a 16 MiB line cache for every file (48 MB written per
 // file; most of fuzz_mesh's time). Assimp's OBJ importer is the independent expectation here:
