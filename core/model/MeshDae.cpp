@@ -2,6 +2,7 @@
 
 #include <tinyxml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -106,6 +107,29 @@ std::string daeProblem(const std::string& text) {
         if (const std::size_t n = countWords(content ? content : ""); n != arity)
           return std::string("DAE: <") + name + "> needs " + std::to_string(arity) + " numbers, has " +
                  std::to_string(n);
+      }
+      // A primitive list's count against its <p> elements: Assimp 5.2 (Debian builds it with
+      // asserts) aborts the process when they differ (ai_assert in ColladaParser, found by
+      // fuzzing). <triangles>, <polylist>: one <p> holding `count` primitives (none for 0);
+      // <polygons>: one <p> per polygon.
+      if (const char* primitive = element->Value(); std::strcmp(primitive, "triangles") == 0 ||
+                                                    std::strcmp(primitive, "polylist") == 0 ||
+                                                    std::strcmp(primitive, "polygons") == 0) {
+        const char* countText = element->Attribute("count");
+        const std::string_view count = countText ? countText : "0";
+        std::size_t n = 0;
+        const auto [end, ec] = std::from_chars(count.data(), count.data() + count.size(), n);
+        if (ec != std::errc() || end != count.data() + count.size() || n > 0xFFFFFFFFu)
+          return std::string("DAE: <") + primitive + "> count=\"" + std::string(count.substr(0, 20)) +
+                 "\" is not a whole number";
+        std::size_t lists = 0;
+        for (const TiXmlElement* p = element->FirstChildElement("p"); p; p = p->NextSiblingElement("p"))
+          ++lists;
+        const bool polygons = std::strcmp(primitive, "polygons") == 0;
+        if (const std::size_t needed = polygons ? n : std::min<std::size_t>(n, 1);
+            lists != needed && !(n == 0 && !polygons))
+          return std::string("DAE: <") + primitive + "> count=\"" + std::string(count.substr(0, 20)) +
+                 "\" needs " + std::to_string(needed) + " <p>, has " + std::to_string(lists);
       }
       // An array's count must be there and match its values (Assimp 5.2 dereferences null without it).
       if (std::strcmp(element->Value(), "float_array") == 0 ||

@@ -345,6 +345,53 @@ TEST(FuzzRegression, DaeVisualSceneEnteredTwiceIsRefusedBeforeAssimp) {
       "");
 }
 
+// fuzz_mesh (crash, finding 14): <triangles count="4"> without a <p>. Debian builds Assimp 5.2
+// with asserts, and its Collada parser asserts that the primitives read equal `count`: the
+// process aborts (the app would die). Each case below aborted in Assimp before this check (run
+// on Assimp directly); the three accepted ones load.
+TEST(FuzzRegression, DaePrimitiveCountNotMatchingItsListsIsRefusedBeforeAssimp) {
+  const std::string saved = regression("mesh/crash-assimp-dae-triangles-count-without-p.dae.txt");
+  std::string error;
+  EXPECT_TRUE(
+      payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
+          .vertices.empty());
+  EXPECT_EQ(error, "DAE: <triangles> count=\"4\" needs 1 <p>, has 0");
+  const std::string head =
+      "<COLLADA><library_geometries><geometry id=\"g\"><mesh><source id=\"s\"><float_array id=\"a\" "
+      "count=\"9\">0 0 0 1 0 0 0 1 0</float_array><technique_common><accessor source=\"#a\" count=\"3\" "
+      "stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/><param name=\"Z\" "
+      "type=\"float\"/></accessor></technique_common></source><vertices id=\"v\"><input "
+      "semantic=\"POSITION\" "
+      "source=\"#s\"/></vertices>";
+  const std::string tail =
+      "</mesh></geometry></library_geometries><library_visual_scenes><visual_scene id=\"scene\"><node "
+      "id=\"n\"><instance_geometry url=\"#g\"/></node></visual_scene></library_visual_scenes><scene>"
+      "<instance_visual_scene url=\"#scene\"/></scene></COLLADA>";
+  const std::string input = "<input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/>";
+  const auto dae = [&](const std::string& primitives) { return head + primitives + tail; };
+  EXPECT_EQ(
+      payload::daeProblem(dae("<triangles count=\"1\">" + input + "<p>0 1 2</p><p>0 1 2</p></triangles>")),
+      "DAE: <triangles> count=\"1\" needs 1 <p>, has 2");
+  EXPECT_EQ(payload::daeProblem(dae("<polygons count=\"2\">" + input + "<p>0 1 2</p></polygons>")),
+            "DAE: <polygons> count=\"2\" needs 2 <p>, has 1");
+  EXPECT_EQ(payload::daeProblem(dae("<polygons count=\"0\">" + input + "<p>0 1 2</p></polygons>")),
+            "DAE: <polygons> count=\"0\" needs 0 <p>, has 1");
+  EXPECT_EQ(payload::daeProblem(dae("<polylist count=\"1\">" + input + "<vcount>3</vcount></polylist>")),
+            "DAE: <polylist> count=\"1\" needs 1 <p>, has 0");
+  EXPECT_EQ(payload::daeProblem(dae("<triangles count=\"-1\">" + input + "<p>0 1 2</p></triangles>")),
+            "DAE: <triangles> count=\"-1\" is not a whole number");
+  for (const std::string& good : {"<triangles count=\"1\">" + input + "<p>0 1 2</p></triangles>",
+                                  "<polygons count=\"1\">" + input + "<p>0 1 2</p></polygons>",
+                                  "<triangles count=\"0\">" + input + "<p>0 1 2</p></triangles>"})
+    EXPECT_EQ(payload::daeProblem(dae(good)), "") << good;
+  error.clear();
+  EXPECT_EQ(payload::readMeshBuffer(dae("<triangles count=\"1\">" + input + "<p>0 1 2</p></triangles>"),
+                                    "dae", Eigen::Vector3d::Ones(), &error)
+                .triangles.size(),
+            1u)
+      << error;
+}
+
 // OBJ is read by our own reader (core/model/MeshObj.cpp), no longer by Assimp: Assimp 5.2's OBJ
 // importer leaked (above) and fills a 16 MiB line cache for every file (48 MB written per
 // file; most of fuzz_mesh's time). Assimp's OBJ importer is the independent expectation here:
