@@ -4,7 +4,6 @@ find_package(SUNDIALS REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(LAPACK REQUIRED)
 
 add_library(payload_core Version.cpp)
 # Each area lists its own sources (target_sources) in its own CMakeLists.txt.
@@ -24,5 +23,5 @@ target_link_libraries(payload_core
     SUNDIALS::cvodes_shared SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared
     SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixdense_shared
     SUNDIALS::sunlinsoldense_shared
-  PRIVATE payload_warnings ${urdfdom_LIBRARIES} assimp::assimp LAPACK::LAPACK)
+  PRIVATE payload_warnings ${urdfdom_LIBRARIES} assimp::assimp)
 set_target_properties(payload_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

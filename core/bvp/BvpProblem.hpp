@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include <memory>
+
 namespace payload::bvp {
 
 class BvpProblem {
@@ -23,6 +25,11 @@ class BvpProblem {
   // g = g(ya, yb) (d components); when the pointers are given, also ∂g/∂ya and ∂g/∂yb (d×d).
   virtual void boundary(const Eigen::VectorXd& ya, const Eigen::VectorXd& yb, Eigen::VectorXd& g,
                         Eigen::MatrixXd* dg_dya, Eigen::MatrixXd* dg_dyb) = 0;
+
+  // A second problem object with the same f and g and its own scratch space, so that
+  // another thread can evaluate f at the same time; null (the default) when the problem
+  // cannot be copied, and the solver then evaluates on one thread.
+  virtual std::unique_ptr<BvpProblem> clone() const { return nullptr; }
 };
 
 }  // namespace payload::bvp

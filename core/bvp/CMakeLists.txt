@@ -3,6 +3,7 @@ target_sources(payload_core PRIVATE
   CollocationSystem.cpp
   CollocationSolver.cpp
   MeshRefinement.cpp
+  PointPool.cpp
   StaircaseLu.cpp
   ShootingIntegrator.cpp
   ShootingSolver.cpp

@@ -3,6 +3,7 @@
 #include "core/bvp/BvpProblem.hpp"
 #include "core/bvp/CollocationSystem.hpp"
 #include "core/bvp/MeshRefinement.hpp"
+#include "core/bvp/PointPool.hpp"
 #include "core/bvp/SolveLimits.hpp"
 #include "core/bvp/StopPolling.hpp"
 
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace payload::bvp {
 
@@ -54,7 +56,8 @@ double scaledSquaredNorm(const Eigen::VectorXd& step, const Eigen::VectorXd& sca
 
 class Solver {
  public:
-  Solver(BvpProblem& problem, const CollocationOptions& options) : problem_(problem), options_(options) {}
+  Solver(BvpProblem& problem, const CollocationOptions& options, const Evaluators* evaluators)
+      : problem_(problem), options_(options), evaluators_(evaluators) {}
 
   BvpSolution run(Eigen::VectorXd t, Eigen::MatrixXd Y);
   // After a StopRequested from inside an evaluation: the status, the statistics so far and
@@ -73,6 +76,7 @@ class Solver {
 
   BvpProblem& problem_;
   const CollocationOptions& options_;
+  const Evaluators* evaluators_;  // null: serial
   BvpStatistics stats_;
   Clock::time_point start_ = Clock::now();
   BvpStatus stopReason_ = BvpStatus::Converged;
@@ -228,7 +232,7 @@ BvpSolution Solver::run(Eigen::VectorXd t, Eigen::MatrixXd Y) {
   Eigen::MatrixXd newY;
   for (int meshIteration = 0; meshIteration < options_.maxMeshIterations; ++meshIteration) {
     if (meshIteration > 0) ++stats_.meshRefinements;
-    auto system = std::make_unique<CollocationSystem>(problem_, t);
+    auto system = std::make_unique<CollocationSystem>(problem_, t, evaluators_);
     const NewtonOutcome outcome = newton(*system, Y, meshIteration);
     if (outcome == NewtonOutcome::Stop) {
       return finish(stopReason_, statusDescription(stopReason_), t, Y, system->slopes());
@@ -250,7 +254,7 @@ BvpSolution Solver::run(Eigen::VectorXd t, Eigen::MatrixXd Y) {
     }
     F = system->slopes();
     if (!intervalResiduals(problem_, t, Y, F, options_.relTol, options_.absTol, residuals,
-                           &system->midpointSlopes())) {
+                           &system->midpointSlopes(), evaluators_)) {
       return finish(BvpStatus::NonFinite, "not converged: non-finite residual of the interpolant", t, Y, F);
     }
     lastResidual_ = residuals.maxCoeff();
@@ -296,9 +300,27 @@ BvpSolution solveCollocation(BvpProblem& problem, const Eigen::VectorXd& t, cons
   // The cancel flag and the time cap are also polled at every evaluation of f (StopPolling.hpp).
   const auto now = Clock::now();
   const double cap = std::clamp(options.maxTime_s, 0.0, 1e7);  // s
-  PollingProblem polled(problem, options.cancel,
-                        now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(cap)));
-  Solver solver(polled, options);
+  const auto deadline = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(cap));
+  PollingProblem polled(problem, options.cancel, deadline);
+  // More threads: a clone of the problem per extra thread, each behind its own polling.
+  const int threads = std::clamp(options.threads, 1, 16);
+  std::vector<std::unique_ptr<BvpProblem>> clones;
+  std::vector<std::unique_ptr<PollingProblem>> polledClones;
+  Evaluators evaluators;
+  evaluators.problems.push_back(&polled);
+  for (int w = 1; w < threads; ++w) {
+    std::unique_ptr<BvpProblem> clone = problem.clone();
+    if (!clone) break;
+    polledClones.push_back(std::make_unique<PollingProblem>(*clone, options.cancel, deadline));
+    evaluators.problems.push_back(polledClones.back().get());
+    clones.push_back(std::move(clone));
+  }
+  std::unique_ptr<PointPool> pool;
+  if (static_cast<int>(evaluators.problems.size()) == threads && threads > 1) {
+    pool = std::make_unique<PointPool>(threads);
+    evaluators.pool = pool.get();
+  }
+  Solver solver(polled, options, pool ? &evaluators : nullptr);
   try {
     return solver.run(t, y);
   } catch (const StopRequested& stop) {

@@ -36,6 +36,9 @@ struct CollocationOptions {
   int maxMeshIterations = 40;
   int maxFailedMeshes = 2;  // consecutive meshes on which Newton fails before giving up
   double maxTime_s = 60.0;  // wall-time cap, s
+  // Threads evaluating f at the nodes, midpoints and residual-check points (1: serial).
+  // Needs a problem that clone()s; the numbers are the serial ones bit for bit.
+  int threads = 1;
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const CollocationProgress&)> progress;
 };

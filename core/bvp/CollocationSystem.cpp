@@ -1,14 +1,16 @@
 #include "core/bvp/CollocationSystem.hpp"
 
 #include "core/bvp/BvpProblem.hpp"
+#include "core/bvp/PointPool.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace payload::bvp {
 
-CollocationSystem::CollocationSystem(BvpProblem& problem, const Eigen::VectorXd& t)
-    : problem_(problem), t_(t), d_(problem.dimension()) {
+CollocationSystem::CollocationSystem(BvpProblem& problem, const Eigen::VectorXd& t,
+                                     const Evaluators* evaluators)
+    : problem_(problem), evaluators_(evaluators), t_(t), d_(problem.dimension()) {
   const int n = nodes();
   F_.resize(d_, n);
   Fmid_.resize(d_, n - 1);
@@ -16,8 +18,6 @@ CollocationSystem::CollocationSystem(BvpProblem& problem, const Eigen::VectorXd&
   Jmid_.assign(n - 1, Eigen::MatrixXd(d_, d_));
   dgA_.resize(d_, d_);
   dgB_.resize(d_, d_);
-  yBuffer_.resize(d_);
-  fBuffer_.resize(d_);
   gBuffer_.resize(d_);
   matrix_.resize(d_ * n, d_ * n);
   blockLeft_.resize(d_, d_);
@@ -27,21 +27,39 @@ CollocationSystem::CollocationSystem(BvpProblem& problem, const Eigen::VectorXd&
 bool CollocationSystem::evaluate(const Eigen::MatrixXd& Y, Eigen::VectorXd& residual, bool jacobian) {
   const int n = nodes();
   residual.resize(d_ * n);
-  for (int i = 0; i < n; ++i) {
-    yBuffer_ = Y.col(i);
-    problem_.evaluate(t_(i), yBuffer_, fBuffer_, jacobian ? &J_[i] : nullptr);
-    F_.col(i) = fBuffer_;
+  // Nodes [begin, end) and the intervals that start at them, on one problem object. The
+  // last interval of a piece needs f at the next piece's first node: evaluated here again
+  // (with its Jacobian into scratch when one is asked for, so that f comes from the same
+  // code path as the owner's and the pieces give the serial numbers bit for bit).
+  auto piece = [&](BvpProblem& on, int begin, int end) {
+    Eigen::VectorXd y(d_), f(d_), fNext(d_);
+    Eigen::MatrixXd Jnext(jacobian ? d_ : 0, jacobian ? d_ : 0);  // d×d, as J_ (problems may assume it)
+    for (int i = begin; i < end; ++i) {
+      y = Y.col(i);
+      on.evaluate(t_(i), y, f, jacobian ? &J_[i] : nullptr);
+      F_.col(i) = f;
+    }
+    if (end < n) {
+      y = Y.col(end);
+      on.evaluate(t_(end), y, fNext, jacobian ? &Jnext : nullptr);
+    }
+    for (int i = begin; i < std::min(end, n - 1); ++i) {
+      const double h = t_(i + 1) - t_(i);
+      const Eigen::Map<const Eigen::VectorXd> fRight(i + 1 < end ? F_.col(i + 1).data() : fNext.data(), d_);
+      y = 0.5 * (Y.col(i) + Y.col(i + 1)) - (h / 8.0) * (fRight - F_.col(i));
+      on.evaluate(t_(i) + 0.5 * h, y, f, jacobian ? &Jmid_[i] : nullptr);
+      Fmid_.col(i) = f;
+      residual.segment(d_ * (i + 1), d_) =
+          Y.col(i + 1) - Y.col(i) - (h / 6.0) * (F_.col(i) + 4.0 * f + fRight);
+    }
+  };
+  if (evaluators_) {
+    evaluators_->run(n, piece);
+  } else {
+    piece(problem_, 0, n);
   }
   problem_.boundary(Y.col(0), Y.col(n - 1), gBuffer_, jacobian ? &dgA_ : nullptr, jacobian ? &dgB_ : nullptr);
   residual.head(d_) = gBuffer_;
-  for (int i = 0; i + 1 < n; ++i) {
-    const double h = t_(i + 1) - t_(i);
-    yBuffer_ = 0.5 * (Y.col(i) + Y.col(i + 1)) - (h / 8.0) * (F_.col(i + 1) - F_.col(i));
-    problem_.evaluate(t_(i) + 0.5 * h, yBuffer_, fBuffer_, jacobian ? &Jmid_[i] : nullptr);
-    Fmid_.col(i) = fBuffer_;
-    residual.segment(d_ * (i + 1), d_) =
-        Y.col(i + 1) - Y.col(i) - (h / 6.0) * (F_.col(i) + 4.0 * Fmid_.col(i) + F_.col(i + 1));
-  }
   if (!residual.allFinite()) return false;
   if (jacobian) {
     if (!bandChecked_) {

@@ -24,10 +24,13 @@
 namespace payload::bvp {
 
 class BvpProblem;
+struct Evaluators;
 
 class CollocationSystem {
  public:
-  CollocationSystem(BvpProblem& problem, const Eigen::VectorXd& t);
+  // With evaluators, f is evaluated on their problems (in parallel when they have a pool);
+  // problem is then used for the boundary conditions only.
+  CollocationSystem(BvpProblem& problem, const Eigen::VectorXd& t, const Evaluators* evaluators = nullptr);
 
   int dimension() const { return d_; }
   int nodes() const { return static_cast<int>(t_.size()); }
@@ -54,12 +57,13 @@ class CollocationSystem {
   bool separatedBoundaryConditions();
 
   BvpProblem& problem_;
+  const Evaluators* evaluators_;
   Eigen::VectorXd t_;
   int d_;
   Eigen::MatrixXd F_, Fmid_;
   std::vector<Eigen::MatrixXd> J_, Jmid_;
   Eigen::MatrixXd dgA_, dgB_;
-  Eigen::VectorXd yBuffer_, fBuffer_, gBuffer_;
+  Eigen::VectorXd gBuffer_;
   Eigen::SparseMatrix<double> matrix_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
   bool patternAnalysed_ = false;

@@ -2,6 +2,7 @@
 
 #include "core/bvp/BvpProblem.hpp"
 #include "core/bvp/BvpSolution.hpp"
+#include "core/bvp/PointPool.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,7 @@ namespace payload::bvp {
 
 bool intervalResiduals(BvpProblem& problem, const Eigen::VectorXd& t, const Eigen::MatrixXd& y,
                        const Eigen::MatrixXd& f, double relTol, double absTol, Eigen::VectorXd& residuals,
-                       const Eigen::MatrixXd* fMid) {
+                       const Eigen::MatrixXd* fMid, const Evaluators* evaluators) {
   static const double kOffset = 0.5 * std::sqrt(3.0 / 7.0);
   static const double kPoints[3] = {0.5 - kOffset, 0.5, 0.5 + kOffset};
   static const double kWeights[3] = {49.0 / 180.0, 16.0 / 45.0, 49.0 / 180.0};
@@ -19,21 +20,29 @@ bool intervalResiduals(BvpProblem& problem, const Eigen::VectorXd& t, const Eige
   const int d = static_cast<int>(y.rows());
   const double threshold = absTol / relTol;
   residuals.resize(n - 1);
-  Eigen::VectorXd S(d), dS(d), fS(d);
-  for (int i = 0; i + 1 < n; ++i) {
-    const double h = t(i + 1) - t(i);
-    double sum = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      hermite(h, kPoints[k], y.col(i), y.col(i + 1), f.col(i), f.col(i + 1), S, &dS);
-      if (k == 1 && fMid) {
-        fS = fMid->col(i);
-      } else {
-        problem.evaluate(t(i) + kPoints[k] * h, S, fS, nullptr);
+  // Intervals [begin, end) on one problem object (one thread).
+  auto check = [&](BvpProblem& on, int begin, int end) {
+    Eigen::VectorXd S(d), dS(d), fS(d);
+    for (int i = begin; i < end; ++i) {
+      const double h = t(i + 1) - t(i);
+      double sum = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        hermite(h, kPoints[k], y.col(i), y.col(i + 1), f.col(i), f.col(i + 1), S, &dS);
+        if (k == 1 && fMid) {
+          fS = fMid->col(i);
+        } else {
+          on.evaluate(t(i) + kPoints[k] * h, S, fS, nullptr);
+        }
+        const Eigen::ArrayXd scale = fS.array().abs().max(threshold);
+        sum += kWeights[k] * ((dS - fS).array() / scale).square().sum();
       }
-      const Eigen::ArrayXd scale = fS.array().abs().max(threshold);
-      sum += kWeights[k] * ((dS - fS).array() / scale).square().sum();
+      residuals(i) = std::sqrt(h * sum);
     }
-    residuals(i) = std::sqrt(h * sum);
+  };
+  if (evaluators) {
+    evaluators->run(n - 1, check);
+  } else {
+    check(problem, 0, n - 1);
   }
   return residuals.allFinite();
 }

@@ -7,6 +7,7 @@
 namespace payload::bvp {
 
 class BvpProblem;
+struct Evaluators;
 
 // Per interval, the size of the residual r(t) = S'(t) − f(t, S(t)) of the cubic
 // interpolant S, scaled componentwise by max(|f|, absTol/relTol), as the L2 norm over the
@@ -16,10 +17,11 @@ class BvpProblem;
 // The solution is accepted when max_i res_i < relTol. Returns false on non-finite values.
 // fMid (d × intervals), when not null, holds f(t_mid, S(t_mid)) from the collocation
 // equations at the same y (S(t_mid) is the condensed midpoint there): it is used instead
-// of evaluating f again at the midpoints.
+// of evaluating f again at the midpoints. With evaluators, f is evaluated on their problems
+// (problem itself is then unused), in parallel when they have a pool.
 bool intervalResiduals(BvpProblem& problem, const Eigen::VectorXd& t, const Eigen::MatrixXd& y,
                        const Eigen::MatrixXd& f, double relTol, double absTol, Eigen::VectorXd& residuals,
-                       const Eigen::MatrixXd* fMid = nullptr);
+                       const Eigen::MatrixXd* fMid = nullptr, const Evaluators* evaluators = nullptr);
 
 // A new mesh from the residuals: an interval whose residual is above relTol is split in
 // 1 + ⌈√(res/relTol) − 1⌉ equal pieces (at most 5; bvp4c adds one or two points); where

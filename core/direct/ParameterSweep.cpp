@@ -49,6 +49,10 @@ std::vector<SweepOutcome> runSweep(const std::vector<SweepJob>& jobs, int thread
                                    const std::function<void(int, const SweepOutcome&)>& done,
                                    const std::atomic<bool>* cancel) {
   std::vector<SweepOutcome> out(jobs.size());
+  // Runs in parallel already: each run's solver evaluates on its own thread only (more would
+  // oversubscribe the cores; the numbers do not depend on it).
+  const int runsAtOnce = threads <= 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
+                                      : std::min<int>(threads, static_cast<int>(jobs.size()));
   parallelFor(
       static_cast<int>(jobs.size()), threads,
       [&](int i) {
@@ -56,6 +60,7 @@ std::vector<SweepOutcome> runSweep(const std::vector<SweepJob>& jobs, int thread
         const SweepJob& job = jobs[static_cast<size_t>(i)];
         PayloadSearchOptions search = job.search;
         search.solve.cancel = cancel;
+        if (runsAtOnce > 1) search.solve.threads = 1;
         search.onAccepted = nullptr;
         search.onTried = nullptr;
         const PayloadSearchResult r = findMaxPayload(job.problem, search);

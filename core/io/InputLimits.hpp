@@ -16,6 +16,7 @@ constexpr std::uintmax_t kMaxMeshBytes = 200u * 1024u * 1024u;    // bytes (200 
 constexpr int kMaxChainJoints = 32;                               // moving joints between root and tip link
 constexpr std::size_t kMaxUrdfLinks = 1'000;         // links in one URDF (the tree is walked recursively)
 constexpr std::size_t kMaxMeshVertices = 2'000'000;  // vertices in one mesh file
+constexpr int kMaxSolverThreads = 16;                 // solver.threads
 
 // "50 MB" for a byte count that is a whole number of MiB, else "N bytes".
 std::string byteCapText(std::uintmax_t bytes);

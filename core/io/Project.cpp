@@ -54,6 +54,7 @@ const json& defaults() {
         {"searchTimeCap", 600.0},
         {"continuation", true},
         {"searchFailFast", true},
+        {"threads", 1},
         {"shootingSegments", 20}}},
   };
   return document;
@@ -342,6 +343,9 @@ Project fromDocument(const json& d, const std::string& baseDirectory, const std:
   if (!s["searchFailFast"].is_boolean()) fail(source, "solver.searchFailFast", "must be true or false");
   solver.searchFailFast = s["searchFailFast"].get<bool>();
   solver.shootingSegments = integer(s["shootingSegments"], "solver.shootingSegments", source, 1);
+  solver.threads = integer(s["threads"], "solver.threads", source, 1);
+  if (solver.threads > kMaxSolverThreads)
+    fail(source, "solver.threads", "must not exceed " + std::to_string(kMaxSolverThreads));
   return p;
 }
 
@@ -459,6 +463,7 @@ std::string projectToJson(const Project& p) {
                  {"searchTimeCap", s.searchTimeCap},
                  {"continuation", s.continuation},
                  {"searchFailFast", s.searchFailFast},
+                 {"threads", s.threads},
                  {"shootingSegments", s.shootingSegments}};
   return d.dump(2) + "\n";
 }

@@ -64,6 +64,7 @@ struct SolverSettings {
   double timeCap = 60.0;          // s, per solve
   double searchTimeCap = 600.0;   // s, for a whole payload search
   bool searchFailFast = true;     // a failed warm attempt of the search stops after one mesh
+  int threads = 1;                // threads evaluating f in a collocation solve (same numbers)
   bool continuation = true;       // loosened-limits continuation when a cold solve fails
   int shootingSegments = 20;      // multiple shooting (when available)
 };

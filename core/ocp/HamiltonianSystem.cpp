@@ -57,6 +57,10 @@ HamiltonianSystem::HamiltonianSystem(const OptimalControlProblem& problem)
 
 HamiltonianSystem::~HamiltonianSystem() = default;
 
+std::unique_ptr<bvp::BvpProblem> HamiltonianSystem::clone() const {
+  return std::make_unique<HamiltonianSystem>(problem_);
+}
+
 void HamiltonianSystem::computeControl(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                        const Eigen::VectorXd& nu2) {
   // Eq. 24: U± = ±K1 − K2 X2.

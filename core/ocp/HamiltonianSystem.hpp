@@ -39,6 +39,9 @@ class HamiltonianSystem : public bvp::BvpProblem {
   void boundary(const Eigen::VectorXd& ya, const Eigen::VectorXd& yb, Eigen::VectorXd& g,
                 Eigen::MatrixXd* dg_dya, Eigen::MatrixXd* dg_dyb) override;
 
+  // The same system with its own dynamics workspace (for a second evaluating thread).
+  std::unique_ptr<bvp::BvpProblem> clone() const override;
+
   const OptimalControlProblem& problem() const { return problem_; }
   // ρ: λ = ρ ν.
   double costateScale() const { return rho_; }

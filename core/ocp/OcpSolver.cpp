@@ -107,6 +107,7 @@ class Attempts {
     c.maxNodes = options_.nodeCap;
     c.maxNewtonIterations = options_.maxNewtonIterations;
     c.maxFailedMeshes = options_.maxFailedMeshes;
+    c.threads = options_.threads;
     c.maxTime_s = std::max(1e-3, options_.timeCap - elapsed(start_));
     c.cancel = options_.cancel;
     if (options_.progress) {
@@ -267,6 +268,7 @@ OcpSolveOptions solveOptionsFrom(const SolverSettings& s) {
   o.maxNewtonIterations = s.maxNewtonIterations;
   o.timeCap = s.timeCap;
   o.continuation = s.continuation;
+  o.threads = s.threads;
   return o;
 }
 

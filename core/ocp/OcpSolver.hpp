@@ -42,6 +42,7 @@ struct OcpSolveOptions {
   bool coldAfterWarm = true;      // try a cold start when a warm one fails
   int maxFailedMeshes = 2;        // collocation: meshes in a row on which Newton may fail
   int maxContinuationSteps = 200;
+  int threads = 1;  // collocation: threads evaluating f (bvp::CollocationOptions::threads)
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const OcpProgress&)> progress;
 };

@@ -75,12 +75,13 @@ TEST(CancelLatency, ContinuationDriver) {
   EXPECT_LE(bestOf(once), kCancelBound_ms);
 }
 
-TEST(CancelLatency, CollocationNewton) {
-  // The six-joint arm (24 unknowns per node) on a 2001-node first mesh at a tight tolerance:
-  // every Newton step assembles and factors a 48,000-unknown sparse system.
+// The six-joint arm (24 unknowns per node) on a 2001-node first mesh at a tight tolerance:
+// every Newton step assembles and factors a 48,000-unknown system. `threads`: the
+// solver.threads setting (the stop then arrives on whichever thread evaluates).
+double collocationNewtonLatency(const char* threads) {
   const payload::LoadedProblem loaded = payload::loadProblemFile(
-      std::string(PAYLOAD_SOURCE_DIR) + "/" + kPuma,
-      {"solver.initialNodes=2001", "solver.nodeCap=20000", "solver.tol=1e-7", "solver.continuation=false"});
+      std::string(PAYLOAD_SOURCE_DIR) + "/" + kPuma, {"solver.initialNodes=2001", "solver.nodeCap=20000",
+                                                      "solver.tol=1e-7", "solver.continuation=false", threads});
   auto once = [&]() -> double {
     Canceller canceller(15ms);
     payload::OcpSolveOptions options = payload::solveOptionsFrom(loaded.project.solver);
@@ -97,7 +98,13 @@ TEST(CancelLatency, CollocationNewton) {
     EXPECT_EQ(r.bvp.status, payload::bvp::BvpStatus::Cancelled) << r.bvp.message;
     return latency;
   };
-  EXPECT_LE(bestOf(once), kCancelBound_ms);
+  return bestOf(once);
+}
+
+TEST(CancelLatency, CollocationNewton) { EXPECT_LE(collocationNewtonLatency("solver.threads=1"), kCancelBound_ms); }
+
+TEST(CancelLatency, CollocationNewtonOnTwoThreads) {
+  EXPECT_LE(collocationNewtonLatency("solver.threads=2"), kCancelBound_ms);
 }
 
 // Forwards to the arm's Hamiltonian system; sets the flag at the first evaluation the mesh

@@ -71,4 +71,40 @@ TEST(MaxPayloadSearch, FailFastIsAProjectSetting) {
   }
 }
 
+// solver.threads: the search on two threads gives the one-thread search's payloads and
+// trajectories bit for bit (each point is evaluated by the same code on its own copy of the
+// system; only who evaluates it changes).
+TEST(MaxPayloadSearch, TwoThreadsGiveTheOneThreadResultsExactly) {
+  const LoadedProblem one = loadProblemFile(kPaperCase);
+  const LoadedProblem two = loadProblemFile(kPaperCase, {"solver.threads=2"});
+  EXPECT_EQ(one.project.solver.threads, 1);
+  EXPECT_EQ(two.project.solver.threads, 2);
+  const PayloadSearchResult serial = findMaxPayload(one.problem, payloadSearchOptionsFrom(one.project.solver));
+  const PayloadSearchResult parallel = findMaxPayload(two.problem, payloadSearchOptionsFrom(two.project.solver));
+  ASSERT_TRUE(serial.found);
+  ASSERT_TRUE(parallel.found);
+  EXPECT_EQ(parallel.mpMax, serial.mpMax);
+  EXPECT_EQ(parallel.accepted, serial.accepted);
+  EXPECT_EQ(parallel.solves, serial.solves);
+  EXPECT_EQ(parallel.newtonIterations, serial.newtonIterations);
+  const OcpResult& a = *serial.runs.back();
+  const OcpResult& b = *parallel.runs.back();
+  ASSERT_EQ(a.bvp.y.cols(), b.bvp.y.cols());
+  EXPECT_EQ((a.bvp.y - b.bvp.y).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(MaxPayloadSearch, ThreadsIsAProjectSettingWithBounds) {
+  const Project p = loadProjectFile(kPaperCase, {"solver.threads=3"});
+  EXPECT_EQ(payloadSearchOptionsFrom(p.solver).solve.threads, 3);
+  EXPECT_EQ(loadProjectString(projectToJson(p), std::string(PAYLOAD_SOURCE_DIR) + "/models/twolink").solver.threads, 3);  // round trip
+  for (const char* bad : {"solver.threads=0", "solver.threads=17", "solver.threads=1.5", "solver.threads=\"2\""}) {
+    try {
+      loadProjectFile(kPaperCase, {bad});
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find("solver.threads"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
