@@ -6,6 +6,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <set>
 #include <string_view>
@@ -26,13 +27,17 @@ bool holdsNumbers(const char* name) {
   return false;
 }
 
+// XML's white space (the S production: space, tab, CR, LF); what Assimp splits number lists on.
+// isspace would also split on form feed and vertical tab, where Assimp reads one word.
+bool xmlSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
 // Empty when every word of `text` is a finite number.
 std::string badNumber(std::string_view text) {
   std::size_t i = 0;
   while (i < text.size()) {
-    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    while (i < text.size() && xmlSpace(text[i])) ++i;
     const std::size_t start = i;
-    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    while (i < text.size() && !xmlSpace(text[i])) ++i;
     if (start == i) break;
     const std::string_view word = text.substr(start, i - start);
     double value = 0.0;
@@ -47,7 +52,7 @@ std::size_t countWords(std::string_view text) {
   std::size_t words = 0;
   bool inWord = false;
   for (const char c : text) {
-    const bool space = std::isspace(static_cast<unsigned char>(c)) != 0;
+    const bool space = xmlSpace(c);
     if (!space && !inWord) ++words;
     inWord = !space;
   }
@@ -80,6 +85,15 @@ std::string badEntity(std::string_view text) {
 }  // namespace
 
 std::string daeProblem(const std::string& text) {
+  // XML 1.0 allows no control character but tab, CR and LF (and no NUL, where TinyXML stops
+  // reading and Assimp does not). TinyXML accepts them, and Assimp then reads a number list
+  // with a form feed in it as fewer numbers than checked here (a 15-value matrix: leak, fuzzing).
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (const auto c = static_cast<unsigned char>(text[i]); c < 0x20 && c != '\t' && c != '\r' && c != '\n') {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", c);
+      return std::string("DAE: byte ") + hex + " at offset " + std::to_string(i) + " is not allowed in XML";
+    }
   if (const std::string bad = badEntity(text); !bad.empty())
     return "DAE: '" + bad + "…' is not an XML entity (write & as &amp;)";
   TiXmlDocument document;

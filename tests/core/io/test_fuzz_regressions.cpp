@@ -242,7 +242,12 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
   EXPECT_TRUE(
       payload::readMeshBuffer(noCount.substr(noCount.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
           .vertices.empty());
-  EXPECT_EQ(error, "DAE: <float_array> count=\"\" does not match its 12 values");
+  // Its stray bytes 0x01 0x03 are refused first since finding 15; without them, the count rule.
+  EXPECT_EQ(error, "DAE: byte 0x01 at offset 774 is not allowed in XML");
+  std::string cleaned = noCount.substr(noCount.find('\n') + 1);
+  std::replace_if(
+      cleaned.begin(), cleaned.end(), [](char c) { return c == '\x01' || c == '\x03'; }, ' ');
+  EXPECT_EQ(payload::daeProblem(cleaned), "DAE: <float_array> count=\"\" does not match its 12 values");
   EXPECT_TRUE(payload::readMeshBuffer("<COLLADA><float_array count=\"3\">1 2</float_array></COLLADA>", "dae",
                                       Eigen::Vector3d::Ones(), &error)
                   .vertices.empty());
@@ -390,6 +395,30 @@ TEST(FuzzRegression, DaePrimitiveCountNotMatchingItsListsIsRefusedBeforeAssimp) 
                 .triangles.size(),
             1u)
       << error;
+}
+
+// fuzz_mesh (leak, finding 15): a form feed (0x0C) between two numbers of a <matrix>. Our
+// check split the list on it (16 numbers), Assimp 5.2 does not (15: it leaks its node tree,
+// as in finding 9). XML 1.0 allows no control character but tab, CR and LF: such bytes (and
+// NUL, where TinyXML stops reading and Assimp goes on) are refused, and number lists are split
+// on XML's white space only.
+TEST(FuzzRegression, DaeWithAControlCharacterIsRefusedBeforeAssimp) {
+  const std::string saved = regression("mesh/leak-assimp-dae-form-feed-in-matrix.dae.txt");
+  const std::string dae = saved.substr(saved.find('\n') + 1);
+  ASSERT_EQ(dae.find('\f'), 81u);
+  std::string error;
+  EXPECT_TRUE(payload::readMeshBuffer(dae, "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
+  EXPECT_EQ(error, "DAE: byte 0x0C at offset 81 is not allowed in XML");
+  EXPECT_EQ(payload::daeProblem(std::string("<COLLADA>\0<x/></COLLADA>", 23)),
+            "DAE: byte 0x00 at offset 9 is not allowed in XML");
+  EXPECT_EQ(payload::daeProblem("<COLLADA><asset><title>\va</title></asset></COLLADA>"),
+            "DAE: byte 0x0B at offset 23 is not allowed in XML");
+  // Tab, CR and LF separate numbers as before.
+  EXPECT_EQ(
+      payload::daeProblem("<COLLADA><library_visual_scenes><visual_scene id=\"s\"><node><matrix>1\t0 0 0\r\n"
+                          "0 1 0 0 0 0 1 0 0 0 0 1</matrix></node></visual_scene></library_visual_scenes>"
+                          "</COLLADA>"),
+      "");
 }
 
 // OBJ is read by our own reader (core/model/MeshObj.cpp), no longer by Assimp: Assimp 5.2's OBJ
