@@ -62,13 +62,11 @@ ChainConstants ChainConstants::fromModel(const RobotModel& model) {
   return c;
 }
 
-BodyConstants ChainConstants::body(int i, double mp) const {
-  BodyConstants b = bodies[static_cast<std::size_t>(i)];
-  if (i == dof() - 1 && mp != 0.0) {
-    b.m += mp;
-    b.h += mp * payloadOffset;
-    b.Io += inertiaAboutOrigin(mp, payloadOffset, Eigen::Matrix3d::Zero());
-  }
+BodyConstants ChainConstants::tipWithPayload(double mp) const {
+  BodyConstants b = bodies.back();
+  b.m += mp;
+  b.h += mp * payloadOffset;
+  b.Io += inertiaAboutOrigin(mp, payloadOffset, Eigen::Matrix3d::Zero());
   return b;
 }
 
