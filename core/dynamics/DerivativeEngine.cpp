@@ -2,6 +2,7 @@
 
 #include "core/dynamics/Dual.hpp"
 #include "core/dynamics/Rnea.hxx"
+#include "core/dynamics/RneaAdjoint.hxx"
 
 #include <string>
 
@@ -25,7 +26,9 @@ class DerivativeEngineN final : public DerivativeEngine {
         a1_(n_),
         q2_(n_),
         qd2_(n_),
-        a2_(n_) {}
+        a2_(n_),
+        adjoint1_(n_),
+        grad1_(2 * n_) {}
 
   void rneaJacobian(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                     const Eigen::VectorXd& a, double mp, const Eigen::Vector3d& gravity,
@@ -40,6 +43,29 @@ class DerivativeEngineN final : public DerivativeEngine {
     rnea(model, data1_, q1_, qd1_, a1_, mp, gravity);
     for (int i = 0; i < n_; ++i)
       for (int j = 0; j < 2 * n_; ++j) dtau_dX(i, j) = data1_.tau(i).d[j];
+  }
+
+  void costateHessianReverse(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                             const Eigen::VectorXd& a0, const Eigen::MatrixXd& A, const Eigen::VectorXd& mu,
+                             double mp, const Eigen::MatrixXd& dDmu_dX, Eigen::MatrixXd& H) override {
+    const int m = 2 * n_;
+    for (int i = 0; i < n_; ++i) {
+      q1_(i) = D1(q(i));
+      q1_(i).d[i] = 1.0;
+      qd1_(i) = D1(qd(i));
+      qd1_(i).d[n_ + i] = 1.0;
+      a1_(i) = D1(a0(i));
+      for (int j = 0; j < m; ++j) a1_(i).d[j] = A(i, j);
+    }
+    rnea(model, data1_, q1_, qd1_, a1_, mp, model.gravity);
+    adjoint::prepare(data1_, adjoint1_, q1_, qd1_, mp, model.gravity);
+    adjoint::sweep(data1_, adjoint1_, mu, grad1_);
+    for (int r = 0; r < m; ++r)
+      for (int c = 0; c < m; ++c) H(r, c) = grad1_(r).d[c];
+    H.noalias() += A.transpose() * dDmu_dX;
+    // Symmetric in exact arithmetic: average the two triangles' round-off.
+    for (int r = 0; r < m; ++r)
+      for (int c = r + 1; c < m; ++c) H(r, c) = H(c, r) = 0.5 * (H(r, c) + H(c, r));
   }
 
   void costateHessian(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -72,6 +98,8 @@ class DerivativeEngineN final : public DerivativeEngine {
   DynamicsData<D2> data2_;
   VectorX<D1> q1_, qd1_, a1_;
   VectorX<D2> q2_, qd2_, a2_;
+  RneaAdjointScratch<D1> adjoint1_;
+  VectorX<D1> grad1_;
 };
 
 }  // namespace

@@ -27,6 +27,17 @@ class DerivativeEngine {
                               const Eigen::VectorXd& a0, const Eigen::MatrixXd& A, const Eigen::VectorXd& mu,
                               double mp, Eigen::MatrixXd& H) = 0;
 
+  // The same Hessian by forward mode over the reverse sweep (RneaAdjoint.hxx): with
+  // X = X0 + ε and a = a0 + A ε in Dual<2n>, the sweep's gradient ∂ψ/∂X (at fixed a) has
+  // derivative G = ∂²ψ/∂X² + ∂²ψ/∂X∂a · A along the path, and H = G + Aᵀ ∂(D μ)/∂X, since
+  // ∂ψ/∂a = D(q) μ (τ is linear in a). dDmu_dX (n×2n) is that derivative, RNEA(q, 0, μ)
+  // without gravity differentiated. A first-order pass instead of a second-order one:
+  // about half the instructions on the two-link arm.
+  virtual void costateHessianReverse(const RobotModel& model, const Eigen::VectorXd& q,
+                                     const Eigen::VectorXd& qd, const Eigen::VectorXd& a0,
+                                     const Eigen::MatrixXd& A, const Eigen::VectorXd& mu, double mp,
+                                     const Eigen::MatrixXd& dDmu_dX, Eigen::MatrixXd& H) = 0;
+
   // Throws ModelError for chains of more than 12 joints.
   static std::unique_ptr<DerivativeEngine> create(const RobotModel& model);
 };

@@ -192,10 +192,11 @@ void costateTerms(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::V
   // ψ(X) = μᵀ RNEA(q, q̇, q̈0 + A (X − X0)), A = ∂q̈/∂X: λ2ᵀ ∂²q̈/∂X² = −∂²ψ/∂X².
   w.mu = lambda2;
   w.llt.solveInPlace(w.mu);
-  w.engine->costateHessian(model, q, qd, out.qdd, w.dqdd_dX, w.mu, mp, w.H);
-  out.dg_dX = -w.H;
-  // ∂(D⁻¹ λ2)/∂q = −D⁻¹ ∂(D(q) μ)/∂q, with D(q) μ = RNEA(q, 0, μ) without gravity.
+  // ∂(D(q) μ)/∂X, with D(q) μ = RNEA(q, 0, μ) without gravity (its q̇ columns vanish).
   rneaJacobianReverse(model, w.data, w.adjoint, q, w.zero, w.mu, mp, Eigen::Vector3d::Zero(), w.dDmu_dX);
+  w.engine->costateHessianReverse(model, q, qd, out.qdd, w.dqdd_dX, w.mu, mp, w.dDmu_dX, w.H);
+  out.dg_dX = -w.H;
+  // ∂(D⁻¹ λ2)/∂q = −D⁻¹ ∂(D(q) μ)/∂q.
   out.dZlambda_dq = w.dDmu_dX.leftCols(n);
   w.llt.solveInPlace(out.dZlambda_dq);
   out.dZlambda_dq *= -1.0;

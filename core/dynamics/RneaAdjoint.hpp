@@ -12,20 +12,37 @@
 
 namespace payload {
 
-// Adjoint scratch space for one chain (sized once, reused: no allocation per call).
-struct RneaAdjointData {
-  explicit RneaAdjointData(int n);
-  std::vector<Eigen::Vector3d> forceBar, momentBar;  // adjoints of the transmitted F_i, N_i
-  std::vector<Eigen::Vector3d> positionBar;          // of p_i (body origin in the parent)
-  std::vector<Eigen::Matrix3d> rotationBar;          // of R_i (parent ← body)
+// Adjoint scratch space for one chain (sized once, reused: no allocation per call), for the
+// scalar of the RNEA pass the sweep reverses: double, or a forward-mode Dual when the sweep
+// itself is differentiated (forward over reverse: the Hessian of the costate term).
+template <class Scalar>
+struct RneaAdjointScratch {
+  explicit RneaAdjointScratch(int n)
+      : forceBar(static_cast<std::size_t>(n)),
+        momentBar(static_cast<std::size_t>(n)),
+        positionBar(static_cast<std::size_t>(n)),
+        rotationBar(static_cast<std::size_t>(n)),
+        unit(Eigen::VectorXd::Zero(n)),
+        body(static_cast<std::size_t>(n)),
+        wCrossH(static_cast<std::size_t>(n)),
+        IoW(static_cast<std::size_t>(n)),
+        wR(static_cast<std::size_t>(n)),
+        sqd(static_cast<std::size_t>(n)),
+        wPrevCrossP(static_cast<std::size_t>(n)),
+        aO(static_cast<std::size_t>(n)),
+        dRdq(static_cast<std::size_t>(n)) {}
+  std::vector<Vector3<Scalar>> forceBar, momentBar;  // adjoints of the transmitted F_i, N_i
+  std::vector<Vector3<Scalar>> positionBar;          // of p_i (body origin in the parent)
+  std::vector<Matrix3<Scalar>> rotationBar;          // of R_i (parent ← body)
   Eigen::VectorXd unit;                              // e_i for rneaJacobianReverse
   // What every sweep after one RNEA pass shares, per body (computed once per pass): its
   // inertia with the payload, ω × h, Io ω, wR = Rᵀ ω_parent, axis·q̇, ω_parent × p, the
   // origin's acceleration aO (parent frame) and dR/dq.
   std::vector<BodyConstants> body;
-  std::vector<Eigen::Vector3d> wCrossH, IoW, wR, sqd, wPrevCrossP, aO;
-  std::vector<Eigen::Matrix3d> dRdq;
+  std::vector<Vector3<Scalar>> wCrossH, IoW, wR, sqd, wPrevCrossP, aO;
+  std::vector<Matrix3<Scalar>> dRdq;
 };
+using RneaAdjointData = RneaAdjointScratch<double>;
 
 // grad (2n) = [∂ψ/∂q; ∂ψ/∂q̇], ψ = μᵀ τ for the chain with payload mp (kg) under `gravity`
 // (m/s², world); returns ψ. Runs rnea on `data` first (its quantities are the sweep's).

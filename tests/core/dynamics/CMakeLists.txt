@@ -2,6 +2,7 @@
 payload_add_gtest(core_dynamics_tests core
   test_armature.cpp
   test_closed_form.cpp
+  test_costate_hessian.cpp
   test_derivatives.cpp
   test_energy.cpp
   test_factorisation_reuse.cpp
