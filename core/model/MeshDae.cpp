@@ -6,8 +6,10 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <iterator>
 #include <set>
 #include <string_view>
 #include <utility>
@@ -82,6 +84,118 @@ std::string badEntity(std::string_view text) {
   return {};
 }
 
+// Index lists (<p>, <v>, <vcount>, <h>: unsigned; <int_array>: signed) hold whole numbers that
+// fit an int. Assimp 5.2 reads them with strtol10, which stops at '.' or 'e' without moving on:
+// "3." in a <p> loops for ever and grows a vector until memory runs out (found by fuzzing).
+std::string badIndexList(const char* name, std::string_view text) {
+  const bool signedValues = std::strcmp(name, "int_array") == 0;
+  if (!signedValues && std::strcmp(name, "p") != 0 && std::strcmp(name, "v") != 0 &&
+      std::strcmp(name, "vcount") != 0 && std::strcmp(name, "h") != 0)
+    return {};
+  for (std::size_t i = 0; i < text.size();) {
+    while (i < text.size() && xmlSpace(text[i])) ++i;
+    const std::size_t start = i;
+    while (i < text.size() && !xmlSpace(text[i])) ++i;
+    if (start == i) break;
+    std::string_view word = text.substr(start, i - start);
+    const std::string_view digits = signedValues && word[0] == '-' ? word.substr(1) : word;
+    const bool whole =
+        !digits.empty() && digits.size() <= 10 &&
+        std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+        std::stoll(std::string(digits)) <= 2147483647;
+    if (!whole)
+      return std::string("DAE: <") + name + "> holds '" + std::string(word.substr(0, 40)) +
+             "', not a whole number of at most 2147483647";
+  }
+  return {};
+}
+
+// A whole number attribute (absent: `absent`); false if present and not digits that fit 32 bits.
+bool wholeAttribute(const TiXmlElement* element, const char* name, std::uint64_t absent,
+                    std::uint64_t& value) {
+  const char* text = element->Attribute(name);
+  value = absent;
+  if (!text) return true;
+  const std::string_view word(text);
+  const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+  return ec == std::errc() && end == word.data() + word.size() && !word.empty() && word[0] != '-' &&
+         value <= 0xFFFFFFFFu;
+}
+
+// A primitive list (<triangles>, <polylist>, <polygons>, <lines>, …) against its indices.
+// Assimp 5.2 trusts the sizes in the file before reading: it reserves 3·count·offsets indices
+// for <triangles> (2·count·offsets for <lines>), count <vcount> values and Σvcount·offsets
+// indices for <polylist>, where offsets = the largest <input offset> + 1 (a count or offset of
+// 10⁹: gigabytes, found by fuzzing); and (Debian builds it with asserts) it aborts the process
+// when the primitives read differ from count. So: <triangles>, <polylist> one <p> holding
+// exactly what count says (none for count 0), <polygons> one <p> per polygon, every <p> a
+// multiple of offsets, <lines> no more primitives than its indices hold.
+std::string primitiveProblem(const TiXmlElement* element) {
+  static const char* const kPrimitives[] = {"triangles",  "polylist", "polygons", "lines",
+                                            "linestrips", "trifans",  "tristrips"};
+  const char* name = element->Value();
+  if (std::none_of(std::begin(kPrimitives), std::end(kPrimitives),
+                   [name](const char* p) { return std::strcmp(name, p) == 0; }))
+    return {};
+  const std::string what = std::string("DAE: <") + name + ">";
+  std::uint64_t n = 0;
+  if (!wholeAttribute(element, "count", 0, n)) {
+    const char* count = element->Attribute("count");
+    return what + " count=\"" + std::string(count).substr(0, 20) + "\" is not a whole number";
+  }
+  const std::string counted = what + " count=\"" + std::to_string(n) + "\"";
+  std::uint64_t offsets = 1;
+  for (const TiXmlElement* input = element->FirstChildElement("input"); input;
+       input = input->NextSiblingElement("input")) {
+    std::uint64_t offset = 0;
+    if (!wholeAttribute(input, "offset", 0, offset))
+      return what + ": an <input> offset is not a whole number";
+    offsets = std::max(offsets, offset + 1);
+  }
+  std::size_t lists = 0, indices = 0;  // <p> elements; words in them
+  for (const TiXmlElement* p = element->FirstChildElement("p"); p; p = p->NextSiblingElement("p")) {
+    ++lists;
+    const std::size_t words = countWords(p->GetText() ? p->GetText() : "");
+    if (words % offsets != 0)
+      return what + ": a <p> holds " + std::to_string(words) + " indices, not a multiple of the " +
+             std::to_string(offsets) + " inputs' offsets";
+    indices += words;
+  }
+  const bool triangles = std::strcmp(name, "triangles") == 0, polylist = std::strcmp(name, "polylist") == 0;
+  const bool polygons = std::strcmp(name, "polygons") == 0;
+  if (triangles || polylist || polygons) {
+    const std::uint64_t needed = polygons ? n : std::min<std::uint64_t>(n, 1);
+    if (lists != needed && !(n == 0 && !polygons))
+      return counted + " needs " + std::to_string(needed) + " <p>, has " + std::to_string(lists);
+  }
+  const std::uint64_t vertices = indices / offsets;  // corners the <p> lists hold
+  if (triangles && n > 0 && vertices != 3 * n)
+    return counted + " needs " + std::to_string(3 * n) + " vertices in <p>, has " + std::to_string(vertices);
+  if (std::strcmp(name, "lines") == 0 && n > vertices)
+    return counted + " is more lines than its <p> holds (" + std::to_string(vertices) + " vertices)";
+  if (polylist && n > 0) {
+    const TiXmlElement* vcount = element->FirstChildElement("vcount");
+    const char* text = vcount ? vcount->GetText() : nullptr;
+    const std::string_view list = text ? text : "";
+    if (const std::string bad = badIndexList("vcount", list); !bad.empty()) return bad;
+    std::uint64_t values = 0, sum = 0;
+    for (std::size_t i = 0; i < list.size();) {
+      while (i < list.size() && xmlSpace(list[i])) ++i;
+      const std::size_t start = i;
+      while (i < list.size() && !xmlSpace(list[i])) ++i;
+      if (start == i) break;
+      ++values;
+      sum += std::stoull(std::string(list.substr(start, i - start)));  // whole numbers: badIndexList
+    }
+    if (values != n)
+      return counted + " needs " + std::to_string(n) + " <vcount> values, has " + std::to_string(values);
+    if (sum != vertices)
+      return counted + ": <vcount> sums to " + std::to_string(sum) + " vertices, <p> holds " +
+             std::to_string(vertices);
+  }
+  return {};
+}
+
 }  // namespace
 
 std::string daeProblem(const std::string& text) {
@@ -107,6 +221,10 @@ std::string daeProblem(const std::string& text) {
   std::vector<std::pair<std::string, std::string>> references;  // (element, id referred to)
   for (const TiXmlNode* node = document.FirstChild(); node;) {
     if (const TiXmlElement* element = node->ToElement()) {
+      if (const std::string bad =
+              badIndexList(element->Value(), element->GetText() ? element->GetText() : "");
+          !bad.empty())
+        return bad;
       if (holdsNumbers(element->Value())) {
         const char* content = element->GetText();
         if (const std::string bad = badNumber(content ? content : ""); !bad.empty())
@@ -122,29 +240,7 @@ std::string daeProblem(const std::string& text) {
           return std::string("DAE: <") + name + "> needs " + std::to_string(arity) + " numbers, has " +
                  std::to_string(n);
       }
-      // A primitive list's count against its <p> elements: Assimp 5.2 (Debian builds it with
-      // asserts) aborts the process when they differ (ai_assert in ColladaParser, found by
-      // fuzzing). <triangles>, <polylist>: one <p> holding `count` primitives (none for 0);
-      // <polygons>: one <p> per polygon.
-      if (const char* primitive = element->Value(); std::strcmp(primitive, "triangles") == 0 ||
-                                                    std::strcmp(primitive, "polylist") == 0 ||
-                                                    std::strcmp(primitive, "polygons") == 0) {
-        const char* countText = element->Attribute("count");
-        const std::string_view count = countText ? countText : "0";
-        std::size_t n = 0;
-        const auto [end, ec] = std::from_chars(count.data(), count.data() + count.size(), n);
-        if (ec != std::errc() || end != count.data() + count.size() || n > 0xFFFFFFFFu)
-          return std::string("DAE: <") + primitive + "> count=\"" + std::string(count.substr(0, 20)) +
-                 "\" is not a whole number";
-        std::size_t lists = 0;
-        for (const TiXmlElement* p = element->FirstChildElement("p"); p; p = p->NextSiblingElement("p"))
-          ++lists;
-        const bool polygons = std::strcmp(primitive, "polygons") == 0;
-        if (const std::size_t needed = polygons ? n : std::min<std::size_t>(n, 1);
-            lists != needed && !(n == 0 && !polygons))
-          return std::string("DAE: <") + primitive + "> count=\"" + std::string(count.substr(0, 20)) +
-                 "\" needs " + std::to_string(needed) + " <p>, has " + std::to_string(lists);
-      }
+      if (const std::string bad = primitiveProblem(element); !bad.empty()) return bad;
       // An array's count must be there and match its values (Assimp 5.2 dereferences null without it).
       if (std::strcmp(element->Value(), "float_array") == 0 ||
           std::strcmp(element->Value(), "int_array") == 0) {

@@ -421,6 +421,53 @@ TEST(FuzzRegression, DaeWithAControlCharacterIsRefusedBeforeAssimp) {
       "");
 }
 
+// fuzz_mesh (out of memory, finding 16): "3." in a <p>. Assimp 5.2 reads index lists with
+// strtol10, which stops at the '.' without moving on: it loops for ever, growing a vector (3 GB
+// in a second). Sizes Assimp trusts before reading did the same (each variant below ran out of
+// memory under fuzz_mesh before this check): "1e0" in a <p>, a <triangles>, <polylist> or <lines>
+// count of 10⁹, a <vcount> summing to 10⁹, an <input> offset of 10⁹.
+TEST(FuzzRegression, DaeIndexListsAndSizesAreCheckedBeforeAssimp) {
+  const std::string saved = regression("mesh/oom-assimp-dae-dot-in-index-list.dae.txt");
+  std::string error;
+  EXPECT_TRUE(
+      payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
+          .vertices.empty());
+  EXPECT_EQ(error, "DAE: <p> holds '3.', not a whole number of at most 2147483647");
+  const std::string head =
+      "<COLLADA><library_geometries><geometry id=\"g\"><mesh><source id=\"s\"><float_array id=\"a\" "
+      "count=\"9\">0 0 0 1 0 0 0 1 0</float_array><technique_common><accessor source=\"#a\" count=\"3\" "
+      "stride=\"3\"/></technique_common></source><vertices id=\"v\"><input semantic=\"POSITION\" "
+      "source=\"#s\"/></vertices>";
+  const std::string tail =
+      "</mesh></geometry></library_geometries><library_visual_scenes><visual_scene id=\"scene\"><node "
+      "id=\"n\"><instance_geometry url=\"#g\"/></node></visual_scene></library_visual_scenes><scene>"
+      "<instance_visual_scene url=\"#scene\"/></scene></COLLADA>";
+  const std::string input = "<input semantic=\"VERTEX\" source=\"#v\" offset=\"0\"/>";
+  const auto dae = [&](const std::string& primitives) {
+    return payload::daeProblem(head + primitives + tail);
+  };
+  EXPECT_EQ(dae("<triangles count=\"1\">" + input + "<p>0 1e0 2</p></triangles>"),
+            "DAE: <p> holds '1e0', not a whole number of at most 2147483647");
+  EXPECT_EQ(dae("<triangles count=\"1000000000\">" + input + "<p>0 1 2</p></triangles>"),
+            "DAE: <triangles> count=\"1000000000\" needs 3000000000 vertices in <p>, has 3");
+  EXPECT_EQ(dae("<polylist count=\"1\">" + input + "<vcount>1000000000</vcount><p>0 1 2</p></polylist>"),
+            "DAE: <polylist> count=\"1\": <vcount> sums to 1000000000 vertices, <p> holds 3");
+  EXPECT_EQ(dae("<polylist count=\"1000000000\">" + input + "<vcount>3</vcount><p>0 1 2</p></polylist>"),
+            "DAE: <polylist> count=\"1000000000\" needs 1000000000 <vcount> values, has 1");
+  EXPECT_EQ(dae("<triangles count=\"1\"><input semantic=\"VERTEX\" source=\"#v\" offset=\"1000000000\"/>"
+                "<p>0 1 2</p></triangles>"),
+            "DAE: <triangles>: a <p> holds 3 indices, not a multiple of the 1000000001 inputs' offsets");
+  EXPECT_EQ(dae("<lines count=\"1000000000\">" + input + "<p>0 1</p></lines>"),
+            "DAE: <lines> count=\"1000000000\" is more lines than its <p> holds (2 vertices)");
+  // Well-formed lists of each kind pass: two offsets, a polylist of a quad and a triangle.
+  EXPECT_EQ(dae("<triangles count=\"1\">" + input +
+                "<input semantic=\"NORMAL\" source=\"#s\" offset=\"1\"/><p>0 0 1 1 2 2</p></triangles>"),
+            "");
+  EXPECT_EQ(dae("<polylist count=\"2\">" + input + "<vcount>4 3</vcount><p>0 1 2 0 0 1 2</p></polylist>"),
+            "");
+  EXPECT_EQ(dae("<lines count=\"1\">" + input + "<p>0 1</p></lines>"), "");
+}
+
 // OBJ is read by our own reader (core/model/MeshObj.cpp), no longer by Assimp: Assimp 5.2's OBJ
 // importer leaked (above) and fills a 16 MiB line cache for every file (48 MB written per
 // file; most of fuzz_mesh's time). Assimp's OBJ importer is the independent expectation here:
