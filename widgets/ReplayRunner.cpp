@@ -1,5 +1,7 @@
 #include "widgets/ReplayRunner.hpp"
 
+#include "widgets/TsanHandoff.hpp"
+
 #include <QLabel>
 
 #include <chrono>
@@ -53,7 +55,9 @@ void ReplayRunner::start() {
   if (running_) running_->store(true);
   auto cancel = std::make_shared<std::atomic<bool>>(false);
   running_ = cancel;
+  tsanRelease(figures.get());  // QThreadPool::start hands the task over under its QMutex
   pool_.start([this, id, figures, latest, cancel] {
+    tsanAcquire(figures.get());
     if (latest->load() != id) return;  // superseded before it started
     const auto begin = std::chrono::steady_clock::now();
     sim::ReplayOptions options;
@@ -61,8 +65,14 @@ void ReplayRunner::start() {
     figures->replay = sim::replayOpenLoop(*figures->result, options);
     figures->time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     if (latest->load() != id) return;
+    tsanRelease(figures.get());  // invokeMethod, queued to the UI thread (postEvent)
     QMetaObject::invokeMethod(
-        this, [this, id, figures] { finished(id, figures); }, Qt::QueuedConnection);
+        this,
+        [this, id, figures] {
+          tsanAcquire(figures.get());
+          finished(id, figures);
+        },
+        Qt::QueuedConnection);
   });
 }
 

@@ -1,5 +1,7 @@
 #include "widgets/SolverController.hpp"
 
+#include "widgets/TsanHandoff.hpp"
+
 namespace payload::widgets {
 
 SolverController::SolverController(QObject* parent)
@@ -14,32 +16,41 @@ SolverController::SolverController(QObject* parent)
 
   solveWorker_->moveToThread(&solveThread_);
   searchWorker_->moveToThread(&searchThread_);
-  connect(&solveThread_, &QThread::finished, solveWorker_, &QObject::deleteLater);
-  connect(&searchThread_, &QThread::finished, searchWorker_, &QObject::deleteLater);
+  // The workers are deleted by ~SolverController after QThread::wait(), not by deleteLater in
+  // their threads: a worker's ~QObject there reads this controller (its connections) while
+  // the UI thread may already be in ~SolverController.
   connect(this, &SolverController::startSolve, solveWorker_, &SolverWorker::solve, Qt::QueuedConnection);
   connect(this, &SolverController::startSearch, searchWorker_, &SolverWorker::search, Qt::QueuedConnection);
 
+  // Each slot below first acquires the worker that released itself right before the emit:
+  // these are queued connections, ordered by QCoreApplication::postEvent (TsanHandoff.hpp).
   connect(solveWorker_, &SolverWorker::solved, this, [this](quint64 id, ResultPtr r, TrajectoryPtr t) {
+    tsanAcquire(solveWorker_);
     if (id <= shownSolveId_) return;  // older than what is on screen
     shownSolveId_ = id;
     emit solved(id, r, t);
   });
   connect(solveWorker_, &SolverWorker::progress, this, [this](const SolveProgress& p) {
+    tsanAcquire(solveWorker_);
     if (p.id > shownSolveId_) emit progress(p);
   });
   connect(searchWorker_, &SolverWorker::progress, this, [this](const SolveProgress& p) {
+    tsanAcquire(searchWorker_);
     if (p.id == searchId_) emit progress(p);
   });
   connect(searchWorker_, &SolverWorker::searchAccepted, this,
           [this](quint64 id, SearchKind k, ResultPtr r, TrajectoryPtr t) {
+            tsanAcquire(searchWorker_);
             if (id == searchId_) emit searchAccepted(id, k, r, t);
           });
   connect(searchWorker_, &SolverWorker::searchTried, this,
           [this](quint64 id, SearchKind k, double mp, bool ok) {
+            tsanAcquire(searchWorker_);
             if (id == searchId_) emit searchTried(id, k, mp, ok);
           });
   connect(searchWorker_, &SolverWorker::searchFinished, this,
           [this](quint64 id, SearchKind k, SearchResultPtr r) {
+            tsanAcquire(searchWorker_);
             if (id == searchId_) searchRunning_ = false;
             emit searchFinished(id, k, r);  // also a superseded one: a caller timing cancel needs it
           });
@@ -61,6 +72,12 @@ SolverController::~SolverController() {
   searchThread_.quit();
   solveThread_.wait();
   searchThread_.wait();
+  // QThread::wait() orders everything the workers did (they release themselves on leaving
+  // every slot); their threads have finished, so deleting them here is safe.
+  tsanAcquire(solveWorker_);
+  tsanAcquire(searchWorker_);
+  delete solveWorker_;
+  delete searchWorker_;
 }
 
 quint64 SolverController::requestSolve(const OptimalControlProblem& problem, ResultPtr warm,
@@ -87,6 +104,7 @@ void SolverController::dispatchPending() {
   if (!pending_) return;
   if (runningSolveCancel_) runningSolveCancel_->store(true);
   runningSolveCancel_ = pending_->cancel;
+  tsanRelease(pending_.get());  // queued to SolverWorker::solve (postEvent)
   emit startSolve(pending_);
   pending_.reset();
 }
@@ -114,6 +132,7 @@ quint64 SolverController::requestSearch(SearchKind kind, const OptimalControlPro
   runningSearchCancel_ = request->cancel;
   searchRunning_ = true;
   searchKind_ = kind;
+  tsanRelease(request.get());  // queued to SolverWorker::search (postEvent)
   emit startSearch(request);
   return request->id;
 }

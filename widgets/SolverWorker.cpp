@@ -2,6 +2,7 @@
 
 #include "core/dynamics/DynamicsData.hpp"
 #include "core/dynamics/Kinematics.hpp"
+#include "widgets/TsanHandoff.hpp"
 
 #include <chrono>
 
@@ -11,6 +12,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kProgressInterval = std::chrono::milliseconds(40);  // throttle of progress signals
+
+// Releases the worker on every exit of a slot: SolverController acquires it after
+// QThread::wait() returned (see ~SolverController), which orders all the slot did before.
+struct ReleaseOnExit {
+  const void* p;
+  ~ReleaseOnExit() { tsanRelease(p); }
+};
 
 // A progress callback that copies the iterate at most every kProgressInterval.
 std::function<void(const OcpProgress&)> progressEmitter(SolverWorker* worker, quint64 id,
@@ -39,6 +47,7 @@ std::function<void(const OcpProgress&)> progressEmitter(SolverWorker* worker, qu
         s.payload.col(k) = data->payloadPosition;
       }
     }
+    tsanRelease(worker);  // queued signal to the UI thread: postEvent orders it (TsanHandoff.hpp)
     emit worker->progress(s);
   };
 }
@@ -48,6 +57,8 @@ std::function<void(const OcpProgress&)> progressEmitter(SolverWorker* worker, qu
 SolverWorker::SolverWorker(QObject* parent) : QObject(parent) {}
 
 void SolverWorker::solve(SolveRequestPtr request) {
+  tsanAcquire(request.get());  // queued from SolverController::dispatchPending (postEvent)
+  const ReleaseOnExit released{this};
   if (!request || request->cancel->load()) return;  // superseded before it started
   OcpSolveOptions options = request->options;
   options.cancel = request->cancel.get();
@@ -69,16 +80,20 @@ void SolverWorker::solve(SolveRequestPtr request) {
   TrajectoryPtr trajectory;
   if (shared->converged())
     trajectory = std::make_shared<const Trajectory>(sampleTrajectory(*shared, kPlotSamples));
+  tsanRelease(this);  // queued signal to the UI thread (postEvent)
   emit solved(request->id, shared, trajectory);
 }
 
 void SolverWorker::search(SearchRequestPtr request) {
+  tsanAcquire(request.get());  // queued from SolverController::requestSearch (postEvent)
+  const ReleaseOnExit released{this};
   if (!request) return;
   const quint64 id = request->id;
   const SearchKind kind = request->kind;
   if (request->cancel->load()) {
     auto cancelled = std::make_shared<PayloadSearchResult>();
     cancelled->status = "cancelled";
+    tsanRelease(this);  // queued signal to the UI thread (postEvent)
     emit searchFinished(id, kind, cancelled);
     return;
   }
@@ -90,12 +105,15 @@ void SolverWorker::search(SearchRequestPtr request) {
     TrajectoryPtr trajectory;
     if (kind == SearchKind::Explicit)
       trajectory = std::make_shared<const Trajectory>(sampleTrajectory(*r, kPlotSamples));
+    tsanRelease(this);  // queued signal to the UI thread (postEvent)
     emit searchAccepted(id, kind, r, trajectory);
   };
   options.onTried = [this, id, kind](const OcpResult& r, bool accepted) {
+    tsanRelease(this);  // queued signal to the UI thread (postEvent)
     emit searchTried(id, kind, r.problem.mp, accepted);
   };
   auto result = std::make_shared<const PayloadSearchResult>(findMaxPayload(request->problem, options));
+  tsanRelease(this);  // queued signal to the UI thread (postEvent)
   emit searchFinished(id, kind, result);
 }
 

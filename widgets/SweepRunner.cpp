@@ -2,6 +2,7 @@
 
 #include "core/direct/LimitTrajectory.hpp"
 #include "core/ocp/OcpResult.hpp"
+#include "widgets/TsanHandoff.hpp"
 
 #include <QThread>
 
@@ -119,8 +120,14 @@ bool SweepRunner::start(const SweepSpec& spec, QString* error) {
             }
             ++done;
             SweepPointPtr shared = point;
+            tsanRelease(shared.get());  // invokeMethod, queued to the UI thread (postEvent)
             QMetaObject::invokeMethod(
-                this, [this, shared] { emit pointFinished(shared); }, Qt::QueuedConnection);
+                this,
+                [this, shared] {
+                  tsanAcquire(shared.get());
+                  emit pointFinished(shared);
+                },
+                Qt::QueuedConnection);
           },
           cancel.get());
     } catch (const std::exception& e) {
@@ -129,9 +136,11 @@ bool SweepRunner::start(const SweepSpec& spec, QString* error) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const bool cancelled = cancel->load() || !failure.isEmpty();
     const int count = done.load();
+    tsanRelease(cancel.get());  // invokeMethod, queued to the UI thread (postEvent)
     QMetaObject::invokeMethod(
         this,
-        [this, cancelled, count, seconds, failure] {
+        [this, cancelled, count, seconds, failure, cancel] {
+          tsanAcquire(cancel.get());
           if (thread_) {
             thread_->wait();
             delete thread_;
@@ -183,9 +192,11 @@ bool LimitRunner::start(const OptimalControlProblem& problem, ResultPtr warm, do
       run->error = QString::fromUtf8(e.what());
     }
     LimitRunPtr shared = run;
+    tsanRelease(shared.get());  // invokeMethod, queued to the UI thread (postEvent)
     QMetaObject::invokeMethod(
         this,
         [this, shared] {
+          tsanAcquire(shared.get());
           if (thread_) {
             thread_->wait();
             delete thread_;
