@@ -3,9 +3,10 @@
 // Threads for the collocation solver's point evaluations: f (and its Jacobian) at every
 // node, midpoint and residual-check point are independent of each other, and on a small
 // arm they are four fifths of a solve. PointPool runs one job over a range of indices cut
-// into one contiguous piece per thread; the calling thread takes the first piece and the
-// helpers, started once per solve, the others. An exception thrown in any piece (a stop
-// request, a model error) is rethrown in the caller once every piece has ended.
+// into contiguous pieces (two per thread), which the calling thread and the helpers
+// (started once per solve) claim one at a time: a helper the scheduler holds back leaves
+// its share to the others. An exception thrown in any piece (a stop request, a model
+// error) is rethrown in the caller once every claimed piece has ended.
 //
 // With one thread there are no helpers and run() simply calls the job: the serial solver.
 
@@ -25,12 +26,14 @@ class PointPool {
   PointPool& operator=(const PointPool&) = delete;
 
   int threads() const { return threads_; }
-  // job(worker, begin, end) for worker 0 … threads − 1 on [0, count) cut into contiguous
-  // pieces (pieces may be empty). Returns when all have ended.
+  // job(worker, begin, end) on contiguous pieces covering [0, count) once, on threads
+  // 0 … threads − 1 (0 is the caller); a worker may get several pieces, never two at once.
+  // Returns when all have ended.
   void run(int count, const std::function<void(int worker, int begin, int end)>& job);
 
+  struct Shared;  // internal
+
  private:
-  struct Shared;
   int threads_;
   std::unique_ptr<Shared> shared_;
 };

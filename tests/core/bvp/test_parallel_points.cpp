@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -27,7 +28,11 @@ class NonlinearLayer : public BvpProblem {
       : epsilon_(epsilon), cloneable_(cloneable), throwAfter_(throwAfter) {}
   int dimension() const override { return 2; }
   void evaluate(double, const Eigen::VectorXd& y, Eigen::VectorXd& f, Eigen::MatrixXd* J) override {
-    if (isClone_ && throwAfter_ >= 0 && calls_++ >= throwAfter_) throw std::runtime_error("clone failed");
+    if (throwAfter_ >= 0) {
+      // The original waits at its first call, so that the helper thread claims pieces.
+      if (!isClone_ && calls_++ == 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (isClone_ && calls_++ >= throwAfter_) throw std::runtime_error("clone failed");
+    }
     f.resize(2);
     f << y(1), (1.0 - y(1) - 2.0 * y(0) * y(0)) / epsilon_;
     if (J) *J << 0, 1, -4.0 * y(0) / epsilon_, -1.0 / epsilon_;
@@ -96,26 +101,28 @@ TEST(ParallelPoints, AnErrorOnAHelperThreadReachesTheCaller) {
   EXPECT_THROW(solveWith(failing, 2), std::runtime_error);
 }
 
-TEST(PointPool, EveryIndexOnceInContiguousPiecesAndErrorsRethrown) {
+TEST(PointPool, EveryIndexOnceAndErrorsRethrown) {
   for (int threads : {1, 2, 3}) {
     PointPool pool(threads);
     for (int count : {0, 1, 2, 7, 100}) {
       for (int repeat = 0; repeat < 50; ++repeat) {
         std::vector<std::atomic<int>> visits(static_cast<size_t>(count));
-        std::vector<std::atomic<int>> pieces(static_cast<size_t>(threads));
+        std::vector<std::atomic<int>> busy(static_cast<size_t>(threads));
         pool.run(count, [&](int worker, int begin, int end) {
-          ASSERT_LE(begin, end);
-          ++pieces[static_cast<size_t>(worker)];
+          ASSERT_LT(begin, end);
+          ASSERT_GE(worker, 0);
+          ASSERT_LT(worker, threads);
+          EXPECT_EQ(busy[static_cast<size_t>(worker)]++, 0);  // one piece at a time per worker
           for (int i = begin; i < end; ++i) ++visits[static_cast<size_t>(i)];
+          --busy[static_cast<size_t>(worker)];
         });
         for (const auto& v : visits) EXPECT_EQ(v.load(), 1);
-        for (const auto& p : pieces) EXPECT_LE(p.load(), 1);
       }
     }
     if (threads > 1) {
       EXPECT_THROW(pool.run(10,
-                            [&](int worker, int, int) {
-                              if (worker == threads - 1) throw std::logic_error("piece failed");
+                            [&](int, int begin, int) {
+                              if (begin > 0) throw std::logic_error("piece failed");
                             }),
                    std::logic_error);
       // The pool still works after an error.
@@ -124,6 +131,20 @@ TEST(PointPool, EveryIndexOnceInContiguousPiecesAndErrorsRethrown) {
       EXPECT_EQ(sum.load(), 10);
     }
   }
+}
+
+// A helper thread held back (here: its first piece sleeps) does not hold up the others:
+// the caller takes the remaining pieces, and waits only for the piece in progress.
+TEST(PointPool, AHeldBackThreadLeavesItsShareToTheOthers) {
+  PointPool pool(2);
+  std::atomic<int> byHelper{0}, byCaller{0};
+  std::atomic<bool> slept{false};
+  pool.run(100, [&](int worker, int begin, int end) {
+    if (worker == 1 && !slept.exchange(true)) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    (worker == 0 ? byCaller : byHelper) += end - begin;
+  });
+  EXPECT_EQ(byCaller + byHelper, 100);
+  if (slept) EXPECT_GE(byCaller.load(), 50);  // the caller did at least the pieces the helper could not
 }
 
 }  // namespace
