@@ -29,6 +29,16 @@ std::string regression(const std::string& name) {
   return text.str();
 }
 
+// The text of a saved DAE input without its first line, bytes of 0x80 and above as 'x': inputs
+// saved before finding 17 hold stray non-UTF-8 bytes, now refused first; the cleaned copy still
+// shows the problem each was saved for.
+std::string asciiDae(const std::string& saved) {
+  std::string text = saved.substr(saved.find('\n') + 1);
+  std::replace_if(
+      text.begin(), text.end(), [](char c) { return static_cast<unsigned char>(c) >= 0x80; }, 'x');
+  return text;
+}
+
 std::string urdfError(const std::string& xml) {
   try {
     (void)payload::loadUrdfString(xml, {}, "loop.urdf");
@@ -236,7 +246,8 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
   EXPECT_TRUE(
       payload::readMeshBuffer(noUrl.substr(noUrl.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
           .vertices.empty());
-  EXPECT_EQ(error, "DAE: <instance_visual_scene> has no url attribute");
+  EXPECT_EQ(error, "DAE: not UTF-8 text (byte 1235)");  // refused first since finding 17
+  EXPECT_EQ(payload::daeProblem(asciiDae(noUrl)), "DAE: <instance_visual_scene> has no url attribute");
   // fuzz_mesh (crash, SEGV in Assimp): a <float_array> without its count attribute.
   const std::string noCount = regression("mesh/crash-assimp-dae-float-array-without-count.dae.txt");
   EXPECT_TRUE(
@@ -244,7 +255,7 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
           .vertices.empty());
   // Its stray bytes 0x01 0x03 are refused first since finding 15; without them, the count rule.
   EXPECT_EQ(error, "DAE: byte 0x01 at offset 774 is not allowed in XML");
-  std::string cleaned = noCount.substr(noCount.find('\n') + 1);
+  std::string cleaned = asciiDae(noCount);
   std::replace_if(
       cleaned.begin(), cleaned.end(), [](char c) { return c == '\x01' || c == '\x03'; }, ' ');
   EXPECT_EQ(payload::daeProblem(cleaned), "DAE: <float_array> count=\"\" does not match its 12 values");
@@ -262,7 +273,9 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
   EXPECT_TRUE(payload::readMeshBuffer(external.substr(external.find('\n') + 1), "dae",
                                       Eigen::Vector3d::Ones(), &error)
                   .vertices.empty());
-  EXPECT_EQ(error, "DAE: <instance_visual_scene> url must be \"#id\" in this file");
+  EXPECT_EQ(error, "DAE: not UTF-8 text (byte 119)");  // refused first since finding 17
+  EXPECT_EQ(payload::daeProblem(asciiDae(external)),
+            "DAE: <instance_visual_scene> url must be \"#id\" in this file");
   EXPECT_TRUE(
       payload::readMeshBuffer("<COLLADA><node>", "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
   EXPECT_EQ(error.rfind("DAE: not well-formed XML", 0), 0u) << error;
@@ -432,7 +445,9 @@ TEST(FuzzRegression, DaeIndexListsAndSizesAreCheckedBeforeAssimp) {
   EXPECT_TRUE(
       payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
           .vertices.empty());
-  EXPECT_EQ(error, "DAE: <p> holds '3.', not a whole number of at most 2147483647");
+  EXPECT_EQ(error, "DAE: not UTF-8 text (byte 93)");  // refused first since finding 17
+  EXPECT_EQ(payload::daeProblem(asciiDae(saved)),
+            "DAE: <p> holds '3.', not a whole number of at most 2147483647");
   const std::string head =
       "<COLLADA><library_geometries><geometry id=\"g\"><mesh><source id=\"s\"><float_array id=\"a\" "
       "count=\"9\">0 0 0 1 0 0 0 1 0</float_array><technique_common><accessor source=\"#a\" count=\"3\" "
@@ -466,6 +481,30 @@ TEST(FuzzRegression, DaeIndexListsAndSizesAreCheckedBeforeAssimp) {
   EXPECT_EQ(dae("<polylist count=\"2\">" + input + "<vcount>4 3</vcount><p>0 1 2 0 0 1 2</p></polylist>"),
             "");
   EXPECT_EQ(dae("<lines count=\"1\">" + input + "<p>0 1</p></lines>"), "");
+}
+
+// fuzz_mesh (heap-buffer-overflow read in TinyXML 2.6.2, finding 17): a DAE ending in the lead
+// byte of a 2-byte UTF-8 sequence (0xC4). TinyXML takes the sequence length from the lead byte
+// and steps over the terminating NUL, reading past the buffer (valgrind: 2 invalid reads; none
+// with the last byte replaced). TinyXML is not instrumented, so ASan saw it only when stale
+// bytes after the buffer sent it into strchr. DAE text must be UTF-8 (RFC 3629), checked
+// before any XML parser sees it.
+TEST(FuzzRegression, DaeThatIsNotUtf8IsRefusedBeforeTinyXml) {
+  const std::string saved = regression("mesh/crash-tinyxml-dae-truncated-utf8-at-end.dae.txt");
+  const std::string dae = saved.substr(saved.find('\n') + 1);
+  ASSERT_EQ(static_cast<unsigned char>(dae.back()), 0xC4u);
+  std::string error;
+  EXPECT_TRUE(payload::readMeshBuffer(dae, "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
+  EXPECT_EQ(error, "DAE: not UTF-8 text (byte 41)");
+  const std::string doc = "<COLLADA><asset><title>";
+  const auto title = [&](const std::string& bytes) {
+    return payload::daeProblem(doc + bytes + "</title></asset></COLLADA>");
+  };
+  EXPECT_EQ(title("\xC4"), "DAE: not UTF-8 text (byte 23)");                     // lead byte, no continuation
+  EXPECT_EQ(title("\xC0\xAF"), "DAE: not UTF-8 text (byte 23)");                 // overlong '/'
+  EXPECT_EQ(title("\xED\xA0\x80"), "DAE: not UTF-8 text (byte 23)");             // a surrogate
+  EXPECT_EQ(title("\xF4\x90\x80\x80"), "DAE: not UTF-8 text (byte 23)");         // above U+10FFFF
+  EXPECT_EQ(title("Gr\xC3\xBC\xC3\x9F\x65 \xE2\x82\xAC \xF0\x9F\x98\x80"), "");  // 2-, 3- and 4-byte forms
 }
 
 // OBJ is read by our own reader (core/model/MeshObj.cpp), no longer by Assimp: Assimp 5.2's OBJ
