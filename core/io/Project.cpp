@@ -1,6 +1,7 @@
 #include "core/io/Project.hpp"
 
 #include "core/io/InputLimits.hpp"
+#include "core/io/Utf8.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -94,42 +95,10 @@ void merge(json& base, const json& user, const std::string& prefix, const std::s
   }
 }
 
-// True when `text` is well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, at most
-// U+10FFFF), as JSON text must be: a project is saved as JSON.
-bool validUtf8(const std::string& text) {
-  const auto byte = [&](std::size_t i) { return i < text.size() ? static_cast<unsigned char>(text[i]) : 0u; };
-  for (std::size_t i = 0; i < text.size();) {
-    const unsigned c = byte(i);
-    unsigned lo = 0x80, hi = 0xbf;  // allowed range of the second byte
-    int extra = 0;
-    if (c < 0x80) {
-      extra = 0;
-    } else if (c >= 0xc2 && c <= 0xdf) {
-      extra = 1;
-    } else if (c >= 0xe0 && c <= 0xef) {
-      extra = 2;
-      if (c == 0xe0) lo = 0xa0;
-      if (c == 0xed) hi = 0x9f;
-    } else if (c >= 0xf0 && c <= 0xf4) {
-      extra = 3;
-      if (c == 0xf0) lo = 0x90;
-      if (c == 0xf4) hi = 0x8f;
-    } else {
-      return false;
-    }
-    for (int k = 1; k <= extra; ++k) {
-      const unsigned next = byte(i + static_cast<std::size_t>(k));
-      if (next < (k == 1 ? lo : 0x80u) || next > (k == 1 ? hi : 0xbfu)) return false;
-    }
-    i += static_cast<std::size_t>(extra) + 1;
-  }
-  return true;
-}
-
 // KEY=VALUE with VALUE in JSON (a bare word is taken as a string).
 void applyOverride(json& document, const std::string& assignment, const std::string& source) {
   // From a command line or a text field: anything may come, but the project is saved as JSON.
-  if (!validUtf8(assignment)) fail(source, "", "--set: not valid UTF-8 text");
+  if (firstInvalidUtf8(assignment) != std::string_view::npos) fail(source, "", "--set: not valid UTF-8 text");
   const auto equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0)
     fail(source, "", "--set needs KEY=VALUE, got '" + assignment + "'");

@@ -1,5 +1,7 @@
 #include "core/model/MeshDae.hpp"
 
+#include "core/io/Utf8.hpp"
+
 #include <tinyxml.h>
 
 #include <algorithm>
@@ -196,39 +198,6 @@ std::string primitiveProblem(const TiXmlElement* element) {
   return {};
 }
 
-// The offset of the first byte that is not part of well-formed UTF-8 (RFC 3629: no overlong
-// forms, no surrogates, at most U+10FFFF), or npos. TinyXML 2.6.2 takes a lead byte's length
-// on trust: one at the end of the text makes it read past the buffer (found by fuzzing).
-std::size_t badUtf8(std::string_view text) {
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t length = 0;
-    unsigned char low = 0x80, high = 0xBF;  // allowed range of the second byte
-    if (c < 0x80)
-      length = 1;
-    else if (c >= 0xC2 && c <= 0xDF)
-      length = 2;
-    else if (c >= 0xE0 && c <= 0xEF) {
-      length = 3;
-      if (c == 0xE0) low = 0xA0;
-      if (c == 0xED) high = 0x9F;
-    } else if (c >= 0xF0 && c <= 0xF4) {
-      length = 4;
-      if (c == 0xF0) low = 0x90;
-      if (c == 0xF4) high = 0x8F;
-    } else {
-      return i;
-    }
-    if (i + length > text.size()) return i;
-    for (std::size_t k = 1; k < length; ++k) {
-      const auto b = static_cast<unsigned char>(text[i + k]);
-      if (b < (k == 1 ? low : 0x80) || b > (k == 1 ? high : 0xBF)) return i;
-    }
-    i += length;
-  }
-  return std::string_view::npos;
-}
-
 }  // namespace
 
 std::string daeProblem(const std::string& text) {
@@ -241,7 +210,7 @@ std::string daeProblem(const std::string& text) {
       std::snprintf(hex, sizeof hex, "0x%02X", c);
       return std::string("DAE: byte ") + hex + " at offset " + std::to_string(i) + " is not allowed in XML";
     }
-  if (const std::size_t at = badUtf8(text); at != std::string_view::npos)
+  if (const std::size_t at = firstInvalidUtf8(text); at != std::string_view::npos)
     return "DAE: not UTF-8 text (byte " + std::to_string(at) + ")";
   if (const std::string bad = badEntity(text); !bad.empty())
     return "DAE: '" + bad + "…' is not an XML entity (write & as &amp;)";

@@ -1,6 +1,7 @@
 #include "core/model/UrdfLoader.hpp"
 
 #include "core/io/InputLimits.hpp"
+#include "core/io/Utf8.hpp"
 
 #include <console_bridge/console.h>
 #include <tinyxml.h>
@@ -451,6 +452,13 @@ UrdfChain loadUrdfChainString(const std::string& xml, const UrdfOptions& options
   if (xml.size() > kMaxUrdfBytes) {
     throw ModelError(sourceName + ": the URDF is " + std::to_string(xml.size()) + " bytes, over the " +
                      byteCapText(kMaxUrdfBytes) + " cap");
+  }
+  // Before TinyXML (here and inside urdfdom), which trusts UTF-8 lead bytes and reads past
+  // the buffer on a truncated sequence at the end (mesh fuzzing, finding 17). A document that
+  // declares another encoding is read byte by byte and keeps it.
+  if (const std::size_t at = firstInvalidUtf8(xml); at != std::string_view::npos && !declaresOtherXmlEncoding(xml)) {
+    throw ModelError(sourceName + ": the URDF is not UTF-8 text (byte " + std::to_string(at) +
+                     ") and declares no other encoding");
   }
   checkJointsFormATree(xml, sourceName);
   std::string errors;

@@ -144,7 +144,9 @@ TEST(PointPool, AHeldBackThreadLeavesItsShareToTheOthers) {
     (worker == 0 ? byCaller : byHelper) += end - begin;
   });
   EXPECT_EQ(byCaller + byHelper, 100);
-  if (slept) EXPECT_GE(byCaller.load(), 50);  // the caller did at least the pieces the helper could not
+  if (slept) {
+    EXPECT_GE(byCaller.load(), 50);  // the caller did at least the pieces the helper could not
+  }
 }
 
 }  // namespace

@@ -114,6 +114,26 @@ TEST(FuzzRegression, JointLoopIsAnErrorNotALeakOrAHang) {
             std::string::npos);
 }
 
+// Found by fuzz_mesh in a DAE (finding 17), the same TinyXML reads URDF text: a UTF-8 lead
+// byte at the end makes it read past its buffer. A URDF must be UTF-8 unless its XML
+// declaration names another encoding (read byte by byte, as before).
+TEST(FuzzRegression, UrdfThatIsNotUtf8IsRefusedUnlessItDeclaresAnEncoding) {
+  const std::string arm = std::string("<robot name=\"r\"><link name=\"base\"/><link name=\"a\">") + kInertial +
+                          "</link><joint name=\"j1\" type=\"continuous\"><parent link=\"base\"/><child "
+                          "link=\"a\"/></joint></robot>";
+  ASSERT_EQ(urdfError(arm), "");
+  EXPECT_EQ(urdfError(arm + "\xC3"), "loop.urdf: the URDF is not UTF-8 text (byte " +
+                                          std::to_string(arm.size()) + ") and declares no other encoding");
+  // Latin-1 'ö' in a comment: refused without a declaration, read with one.
+  const std::string latin1 = "<!-- Gr\xF6\xDF" "e -->" + arm;
+  EXPECT_NE(urdfError(latin1).find("is not UTF-8 text (byte 7)"), std::string::npos) << urdfError(latin1);
+  EXPECT_EQ(urdfError("<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>" + latin1), "");
+  EXPECT_NE(urdfError("<?xml version=\"1.0\" encoding=\"UTF-8\"?>" + latin1).find("is not UTF-8 text"),
+            std::string::npos);
+  // Proper UTF-8 ('ö' as C3 B6) is read.
+  EXPECT_EQ(urdfError("<!-- Gr\xC3\xB6\xC3\x9F" "e -->" + arm), "");
+}
+
 // fuzz_project (crash): a number too large for a double ("schema": 1e33333333333) made
 // nlohmann::json throw out_of_range, not parse_error, from the re-parse that locates the
 // error: an uncaught exception (std::terminate). Now: "not valid JSON" naming the number.
