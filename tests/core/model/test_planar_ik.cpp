@@ -43,7 +43,7 @@ RobotModel threeLinkPlanar() {
   const double lengths[3] = {0.5, 0.4, 0.3};  // m
   for (int i = 0; i < 3; ++i) {
     Joint j;
-    j.name = "j" + std::to_string(i + 1);
+    j.name = std::string(1, 'j').append(std::to_string(i + 1));  // not "j" + …: GCC 12 -Wrestrict false positive
     j.axis = Eigen::Vector3d(0, -1, 0);
     j.placement = Eigen::Isometry3d::Identity();
     if (i > 0) j.placement.translation() = Eigen::Vector3d(lengths[i - 1], i == 1 ? 0.1 : 0.0, 0.0);
