@@ -33,13 +33,13 @@ bool CollocationSystem::evaluate(const Eigen::MatrixXd& Y, Eigen::VectorXd& resi
   // code path as the owner's and the pieces give the serial numbers bit for bit).
   auto piece = [&](BvpProblem& on, int begin, int end) {
     Eigen::VectorXd y(d_), f(d_), fNext(d_);
-    Eigen::MatrixXd Jnext(jacobian ? d_ : 0, jacobian ? d_ : 0);  // d×d, as J_ (problems may assume it)
     for (int i = begin; i < end; ++i) {
       y = Y.col(i);
       on.evaluate(t_(i), y, f, jacobian ? &J_[i] : nullptr);
       F_.col(i) = f;
     }
-    if (end < n) {
+    if (end < n) {                    // only when the nodes are split among threads
+      Eigen::MatrixXd Jnext(d_, d_);  // d×d, as J_ (problems may assume it); discarded
       y = Y.col(end);
       on.evaluate(t_(end), y, fNext, jacobian ? &Jnext : nullptr);
     }

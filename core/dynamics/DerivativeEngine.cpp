@@ -33,13 +33,8 @@ class DerivativeEngineN final : public DerivativeEngine {
   void rneaJacobian(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                     const Eigen::VectorXd& a, double mp, const Eigen::Vector3d& gravity,
                     Eigen::MatrixXd& dtau_dX) override {
-    for (int i = 0; i < n_; ++i) {
-      q1_(i) = D1(q(i));
-      q1_(i).d[i] = 1.0;
-      qd1_(i) = D1(qd(i));
-      qd1_(i).d[n_ + i] = 1.0;
-      a1_(i) = D1(a(i));
-    }
+    seedStates(q, qd);
+    for (int i = 0; i < n_; ++i) a1_(i) = D1(a(i));
     rnea(model, data1_, q1_, qd1_, a1_, mp, gravity);
     for (int i = 0; i < n_; ++i)
       for (int j = 0; j < 2 * n_; ++j) dtau_dX(i, j) = data1_.tau(i).d[j];
@@ -49,12 +44,9 @@ class DerivativeEngineN final : public DerivativeEngine {
                              const Eigen::VectorXd& a0, const Eigen::MatrixXd& A, const Eigen::VectorXd& mu,
                              double mp, const Eigen::MatrixXd& dDmu_dX, Eigen::MatrixXd& H) override {
     const int m = 2 * n_;
+    seedStates(q, qd);
     for (int i = 0; i < n_; ++i) {
-      q1_(i) = D1(q(i));
-      q1_(i).d[i] = 1.0;
-      qd1_(i) = D1(qd(i));
-      qd1_(i).d[n_ + i] = 1.0;
-      a1_(i) = D1(a0(i));
+      a1_(i) = D1(a0(i));  // a = a0 + A ε
       for (int j = 0; j < m; ++j) a1_(i).d[j] = A(i, j);
     }
     rnea(model, data1_, q1_, qd1_, a1_, mp, model.gravity);
@@ -93,6 +85,16 @@ class DerivativeEngineN final : public DerivativeEngine {
   }
 
  private:
+  // q and q̇ as Dual<N>: direction i is q_i, direction n + i is q̇_i.
+  void seedStates(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+    for (int i = 0; i < n_; ++i) {
+      q1_(i) = D1(q(i));
+      q1_(i).d[i] = 1.0;
+      qd1_(i) = D1(qd(i));
+      qd1_(i).d[n_ + i] = 1.0;
+    }
+  }
+
   int n_;
   DynamicsData<D1> data1_;
   DynamicsData<D2> data2_;
