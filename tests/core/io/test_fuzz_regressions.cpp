@@ -39,6 +39,17 @@ std::string asciiDae(const std::string& saved) {
   return text;
 }
 
+// A saved mesh input without its first line (the line that names the format).
+std::string withoutFormatLine(const std::string& saved) { return saved.substr(saved.find('\n') + 1); }
+
+// The message readMeshBuffer gives for text it must refuse (and it returns no mesh).
+std::string meshRefusal(const std::string& text, const char* format) {
+  std::string error;
+  EXPECT_TRUE(payload::readMeshBuffer(text, format, Eigen::Vector3d::Ones(), &error).vertices.empty())
+      << format;
+  return error;
+}
+
 std::string urdfError(const std::string& xml) {
   try {
     (void)payload::loadUrdfString(xml, {}, "loop.urdf");
@@ -118,20 +129,27 @@ TEST(FuzzRegression, JointLoopIsAnErrorNotALeakOrAHang) {
 // byte at the end makes it read past its buffer. A URDF must be UTF-8 unless its XML
 // declaration names another encoding (read byte by byte, as before).
 TEST(FuzzRegression, UrdfThatIsNotUtf8IsRefusedUnlessItDeclaresAnEncoding) {
-  const std::string arm = std::string("<robot name=\"r\"><link name=\"base\"/><link name=\"a\">") + kInertial +
+  const std::string arm = std::string("<robot name=\"r\"><link name=\"base\"/><link name=\"a\">") +
+                          kInertial +
                           "</link><joint name=\"j1\" type=\"continuous\"><parent link=\"base\"/><child "
                           "link=\"a\"/></joint></robot>";
   ASSERT_EQ(urdfError(arm), "");
   EXPECT_EQ(urdfError(arm + "\xC3"), "loop.urdf: the URDF is not UTF-8 text (byte " +
-                                          std::to_string(arm.size()) + ") and declares no other encoding");
+                                         std::to_string(arm.size()) + ") and declares no other encoding");
   // Latin-1 'ö' in a comment: refused without a declaration, read with one.
-  const std::string latin1 = "<!-- Gr\xF6\xDF" "e -->" + arm;
+  const std::string latin1 =
+      "<!-- Gr\xF6\xDF"
+      "e -->" +
+      arm;
   EXPECT_NE(urdfError(latin1).find("is not UTF-8 text (byte 7)"), std::string::npos) << urdfError(latin1);
   EXPECT_EQ(urdfError("<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>" + latin1), "");
   EXPECT_NE(urdfError("<?xml version=\"1.0\" encoding=\"UTF-8\"?>" + latin1).find("is not UTF-8 text"),
             std::string::npos);
   // Proper UTF-8 ('ö' as C3 B6) is read.
-  EXPECT_EQ(urdfError("<!-- Gr\xC3\xB6\xC3\x9F" "e -->" + arm), "");
+  EXPECT_EQ(urdfError("<!-- Gr\xC3\xB6\xC3\x9F"
+                      "e -->" +
+                      arm),
+            "");
 }
 
 // fuzz_project (crash): a number too large for a double ("schema": 1e33333333333) made
@@ -307,11 +325,8 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
 // is refused before either parser runs.
 TEST(FuzzRegression, DaeWithAnUnknownEntityIsRefusedBeforeAssimp) {
   const std::string saved = regression("mesh/oom-assimp-dae-unknown-entity-in-p.dae.txt");
-  std::string error;
-  EXPECT_TRUE(
-      payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
-          .vertices.empty());
-  EXPECT_EQ(error, "DAE: '&2 1 2 3</p>…' is not an XML entity (write & as &amp;)");
+  EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"),
+            "DAE: '&2 1 2 3</p>…' is not an XML entity (write & as &amp;)");
   // The five entities and character references are still fine.
   EXPECT_EQ(payload::daeProblem("<COLLADA><asset><title>a &amp; b &lt;c&gt; &quot;&apos; &#65;&#x42;</title>"
                                 "</asset></COLLADA>"),
@@ -326,10 +341,8 @@ TEST(FuzzRegression, DaeWithAnUnknownEntityIsRefusedBeforeAssimp) {
 TEST(FuzzRegression, ObjFaceBeforeItsVerticesIsRefusedBeforeAssimp) {
   const std::string saved = regression("mesh/leak-assimp-obj-face-before-vertices.obj.txt");
   std::string error;
-  EXPECT_TRUE(
-      payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "obj", Eigen::Vector3d::Ones(), &error)
-          .vertices.empty());
-  EXPECT_EQ(error, "OBJ: line 2: face vertex '1' is not one of the 0 vertices declared before it");
+  EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "obj"),
+            "OBJ: line 2: face vertex '1' is not one of the 0 vertices declared before it");
   // Indices 1-based, negative counted back, with texture and normal parts: a good quad loads.
   const std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 -2//1 -1//1\n";
   EXPECT_EQ(payload::objProblem(quad), "");
@@ -349,11 +362,7 @@ TEST(FuzzRegression, ObjFaceBeforeItsVerticesIsRefusedBeforeAssimp) {
 // ids are unique (xs:ID) and at most one such element may lack an id.
 TEST(FuzzRegression, DaeVisualSceneEnteredTwiceIsRefusedBeforeAssimp) {
   const std::string saved = regression("mesh/leak-assimp-dae-library-inside-visual-scene.dae.txt");
-  std::string error;
-  EXPECT_TRUE(
-      payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
-          .vertices.empty());
-  EXPECT_EQ(error,
+  EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"),
             "DAE: <library_visual_scenes> inside <visual_scene> (libraries belong directly in <COLLADA>)");
   const std::string scene = "<scene><instance_visual_scene url=\"#scene\"/></scene></COLLADA>";
   EXPECT_EQ(payload::daeProblem("<COLLADA><library_visual_scenes><visual_scene id=\"scene\"/>"
@@ -390,10 +399,7 @@ TEST(FuzzRegression, DaeVisualSceneEnteredTwiceIsRefusedBeforeAssimp) {
 TEST(FuzzRegression, DaePrimitiveCountNotMatchingItsListsIsRefusedBeforeAssimp) {
   const std::string saved = regression("mesh/crash-assimp-dae-triangles-count-without-p.dae.txt");
   std::string error;
-  EXPECT_TRUE(
-      payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
-          .vertices.empty());
-  EXPECT_EQ(error, "DAE: <triangles> count=\"4\" needs 1 <p>, has 0");
+  EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"), "DAE: <triangles> count=\"4\" needs 1 <p>, has 0");
   const std::string head =
       "<COLLADA><library_geometries><geometry id=\"g\"><mesh><source id=\"s\"><float_array id=\"a\" "
       "count=\"9\">0 0 0 1 0 0 0 1 0</float_array><technique_common><accessor source=\"#a\" count=\"3\" "
@@ -461,11 +467,8 @@ TEST(FuzzRegression, DaeWithAControlCharacterIsRefusedBeforeAssimp) {
 // count of 10⁹, a <vcount> summing to 10⁹, an <input> offset of 10⁹.
 TEST(FuzzRegression, DaeIndexListsAndSizesAreCheckedBeforeAssimp) {
   const std::string saved = regression("mesh/oom-assimp-dae-dot-in-index-list.dae.txt");
-  std::string error;
-  EXPECT_TRUE(
-      payload::readMeshBuffer(saved.substr(saved.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
-          .vertices.empty());
-  EXPECT_EQ(error, "DAE: not UTF-8 text (byte 93)");  // refused first since finding 17
+  EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"),
+            "DAE: not UTF-8 text (byte 93)");  // refused first since finding 17
   EXPECT_EQ(payload::daeProblem(asciiDae(saved)),
             "DAE: <p> holds '3.', not a whole number of at most 2147483647");
   const std::string head =
