@@ -21,6 +21,7 @@ using spatial::crossVC;
 using spatial::mul;
 using spatial::mulCV;
 using spatial::mulT;
+using spatial::mulTCV;
 using spatial::scale;
 using spatial::scaleCV;
 
@@ -31,14 +32,6 @@ inline Matrix3<S> outer(const Vector3<S>& a, const Vector3<S>& b) {
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) m(r, c) = a(r) * b(c);
   return m;
-}
-
-// Mᵀ v for a constant M.
-template <class S>
-inline Vector3<S> mulTransposeCV(const Eigen::Matrix3d& M, const Vector3<S>& v) {
-  return Vector3<S>(M(0, 0) * v.x() + M(1, 0) * v.y() + M(2, 0) * v.z(),
-                    M(0, 1) * v.x() + M(1, 1) * v.y() + M(2, 1) * v.z(),
-                    M(0, 2) * v.x() + M(1, 2) * v.y() + M(2, 2) * v.z());
 }
 
 // Σ_rc A_rc B_rc.
@@ -136,9 +129,9 @@ void sweep(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu
     const V3 ubar = cross(Fbar, w);
     wbar += cross(u, Fbar) + crossCV(b.h, ubar);
     // N = Io α + ω × (Io ω) + h × a
-    albar += mulTransposeCV(b.Io, Nbar);
+    albar += mulTCV(b.Io, Nbar);
     const V3& v = adj.IoW[k];
-    wbar += cross(v, Nbar) + mulTransposeCV(b.Io, V3(cross(Nbar, w)));
+    wbar += cross(v, Nbar) + mulTCV(b.Io, V3(cross(Nbar, w)));
     abar += crossVC(Nbar, b.h);
 
     // Joint terms, with wR = Rᵀ wPrev, sqd = axis·q̇_i.

@@ -59,6 +59,13 @@ inline Vector3<S> mulCV(const Eigen::Matrix3d& M, const Vector3<S>& v) {
                     M(1, 0) * v.x() + M(1, 1) * v.y() + M(1, 2) * v.z(),
                     M(2, 0) * v.x() + M(2, 1) * v.y() + M(2, 2) * v.z());
 }
+// Mᵀ v for a constant M.
+template <class S>
+inline Vector3<S> mulTCV(const Eigen::Matrix3d& M, const Vector3<S>& v) {
+  return Vector3<S>(M(0, 0) * v.x() + M(1, 0) * v.y() + M(2, 0) * v.z(),
+                    M(0, 1) * v.x() + M(1, 1) * v.y() + M(2, 1) * v.z(),
+                    M(0, 2) * v.x() + M(1, 2) * v.y() + M(2, 2) * v.z());
+}
 template <class S>
 inline Vector3<S> mulVC(const Matrix3<S>& R, const Eigen::Vector3d& v) {
   return Vector3<S>(R(0, 0) * v.x() + R(0, 1) * v.y() + R(0, 2) * v.z(),
