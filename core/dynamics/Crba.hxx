@@ -15,9 +15,9 @@ void crba(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX
   using V3 = Vector3<Scalar>;
   const int n = data.dof();
   if (q.size() != n) throw std::invalid_argument("crba: q must have one entry per joint");
+  jointTransforms(data, q);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    jointTransform(data.chain.joints[k], q(i), data.Rrel[k], data.prel[k]);
     const BodyConstants b = data.chain.body(i, mp);
     data.compositeMass[k] = Scalar(b.m);
     data.compositeH[k] = b.h.cast<Scalar>();

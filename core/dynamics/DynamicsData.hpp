@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace payload {
@@ -40,6 +42,9 @@ struct DynamicsData {
     compositeJ.resize(n);
     tau.resize(chain.dof());
     D.resize(chain.dof(), chain.dof());
+    // Sized once (the algorithms never allocate); NaN matches no q.
+    if constexpr (std::is_same_v<Scalar, double>)
+      transformsAt.setConstant(chain.dof(), std::numeric_limits<double>::quiet_NaN());
   }
 
   int dof() const { return chain.dof(); }
@@ -53,6 +58,10 @@ struct DynamicsData {
   std::vector<Matrix3<Scalar>> Rworld;
   std::vector<Vector3<Scalar>> pworld;  // m
   Vector3<Scalar> payloadPosition;      // m, world frame
+  // The joint positions Rrel and prel were last computed at (rad or m; double data only, see
+  // spatial::jointTransforms): the algorithms called one after another at one state (CRBA,
+  // RNEA, the adjoint sweeps) share one evaluation of the sines and cosines.
+  VectorX<Scalar> transformsAt;
 
   // RNEA, body frame i, about the body origin.
   std::vector<Vector3<Scalar>> omega;   // rad/s

@@ -13,9 +13,9 @@ template <class Scalar>
 void forwardKinematics(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX<Scalar>& q) {
   const int n = data.dof();
   if (q.size() != n) throw std::invalid_argument("forwardKinematics: q has the wrong size");
+  spatial::jointTransforms(data, q);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    spatial::jointTransform(data.chain.joints[k], q(i), data.Rrel[k], data.prel[k]);
     if (i == 0) {
       data.Rworld[k] = data.Rrel[k];
       data.pworld[k] = data.prel[k];

@@ -22,12 +22,12 @@ void rnea(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX
   // acceleration of the root (m/s²).
   V3 wPrev = V3::Zero(), alPrev = V3::Zero();
   V3 aPrev(Scalar(-gravity.x()), Scalar(-gravity.y()), Scalar(-gravity.z()));
+  jointTransforms(data, q);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const JointConstants& jc = data.chain.joints[k];
-    Matrix3<Scalar>& R = data.Rrel[k];
-    V3& p = data.prel[k];
-    jointTransform(jc, q(i), R, p);
+    const Matrix3<Scalar>& R = data.Rrel[k];
+    const V3& p = data.prel[k];
     // Acceleration of this body's origin as a point of the parent, parent frame.
     // (p is constant for a revolute joint: keep it in double, it halves those products' cost.)
     const V3 aO = jc.prismatic ? V3(aPrev + cross(alPrev, p) + cross(wPrev, cross(wPrev, p)))

@@ -6,6 +6,8 @@
 
 #include "core/dynamics/DynamicsData.hpp"
 
+#include <type_traits>
+
 namespace payload::spatial {
 
 template <class S>
@@ -98,6 +100,21 @@ inline void jointTransform(const JointConstants& jc, const S& q, Matrix3<S>& R, 
       for (int c = 0; c < 3; ++c) R(r, c) = s * jc.A1(r, c) + v * jc.A2(r, c) + jc.A0(r, c);
     for (int r = 0; r < 3; ++r) p(r) = S(jc.p0(r));
   }
+}
+
+// Every joint's transform at q into data.Rrel and data.prel. For double, skipped when they
+// already hold q's (the same q bit for bit, so the values are those a fresh evaluation
+// gives); an AD scalar's q carries derivatives, and is always evaluated afresh.
+template <class S>
+inline void jointTransforms(DynamicsData<S>& data, const VectorX<S>& q) {
+  if constexpr (std::is_same_v<S, double>) {
+    if (data.transformsAt.size() == q.size() && data.transformsAt == q) return;
+  }
+  for (int i = 0; i < data.dof(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    jointTransform(data.chain.joints[k], q(i), data.Rrel[k], data.prel[k]);
+  }
+  if constexpr (std::is_same_v<S, double>) data.transformsAt = q;
 }
 
 }  // namespace payload::spatial

@@ -60,6 +60,37 @@ TEST(FactorisationReuse, InterleavedStatesMatchAFreshWorkspace) {
   }
 }
 
+// The joint transforms (sines and cosines of q) are shared by the algorithms called at one q
+// (DynamicsData::transformsAt): each algorithm at a new q, in any order, must give what a
+// fresh workspace gives, prismatic joints included (their transform moves the origin).
+TEST(FactorisationReuse, JointTransformsFollowEveryNewQ) {
+  const RobotModel model = testmodels::makeRandomSpatialModel(5, 11, true);
+  const int n = model.dof();
+  const Eigen::VectorXd qa = Eigen::VectorXd::LinSpaced(n, -0.7, 0.9);
+  Eigen::VectorXd qb = qa;
+  qb(1) += 1e-9;  // a prismatic joint (every third from the second), by a hair
+  Eigen::VectorXd qc = qa;
+  qc(n - 1) = 2.0;
+  const Eigen::VectorXd qd = Eigen::VectorXd::LinSpaced(n, 0.4, -0.3);
+  const Eigen::VectorXd qdd = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+  DynamicsWorkspace ws(model);
+  Eigen::MatrixXd D;
+  Eigen::VectorXd tau;
+  const Eigen::VectorXd* order[] = {&qa, &qb, &qa, &qc, &qc, &qa};
+  for (const Eigen::VectorXd* q : order) {
+    DynamicsWorkspace fresh(model);
+    Eigen::MatrixXd Dfresh;
+    Eigen::VectorXd tauFresh;
+    massMatrix(model, fresh, *q, 1.5, Dfresh);
+    inverseDynamics(model, fresh, *q, qd, qdd, 1.5, tauFresh);
+    // Inverse dynamics first here, the mass matrix first there.
+    inverseDynamics(model, ws, *q, qd, qdd, 1.5, tau);
+    massMatrix(model, ws, *q, 1.5, D);
+    EXPECT_EQ(D, Dfresh);
+    EXPECT_EQ(tau, tauFresh);
+  }
+}
+
 TEST(FactorisationReuse, AChangedGravitySeesANewBias) {
   RobotModel model = testmodels::makeTwoLinkModel();
   const Eigen::VectorXd q = Eigen::Vector2d(0.3, -1.1), qd = Eigen::Vector2d(0.5, 0.2);
