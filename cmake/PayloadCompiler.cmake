@@ -7,6 +7,21 @@ endif()
 
 set(PAYLOAD_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined or thread")
 
+# Instruction set. Empty (the default): the compiler's default target, a binary that runs on
+# any x86-64. A level such as x86-64-v3 (AVX2 and FMA) makes the solver faster
+# (docs/performance.md) but the binary then stops with "illegal instruction" on an older CPU;
+# the results differ from the default build's in the last bits (fused multiply-adds).
+set(PAYLOAD_ARCH "" CACHE STRING "Instruction set for -march, e.g. x86-64-v3 or native (empty: compiler default)")
+if(PAYLOAD_ARCH)
+  include(CheckCXXCompilerFlag)
+  string(MAKE_C_IDENTIFIER "PAYLOAD_ARCH_ACCEPTED_${PAYLOAD_ARCH}" payload_arch_check)
+  check_cxx_compiler_flag("-march=${PAYLOAD_ARCH}" ${payload_arch_check})
+  if(NOT ${payload_arch_check})
+    message(FATAL_ERROR "PAYLOAD_ARCH=${PAYLOAD_ARCH}: the compiler does not accept -march=${PAYLOAD_ARCH}")
+  endif()
+  add_compile_options(-march=${PAYLOAD_ARCH})
+endif()
+
 add_library(payload_warnings INTERFACE)
 target_compile_options(payload_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
