@@ -30,6 +30,8 @@ struct DynamicsData {
     const auto n = static_cast<std::size_t>(chain.dof());
     Rrel.resize(n);
     prel.resize(n);
+    sinq.resize(n);
+    cosq.resize(n);
     Rworld.resize(n);
     pworld.resize(n);
     omega.resize(n);
@@ -54,6 +56,7 @@ struct DynamicsData {
   // Kinematics. Body i's frame in its parent's (body i−1, or the root link for i = 0).
   std::vector<Matrix3<Scalar>> Rrel;  // rotation parent ← body
   std::vector<Vector3<Scalar>> prel;  // m, body origin in the parent frame
+  std::vector<Scalar> sinq, cosq;     // sin q_i, cos q_i (revolute; 0 and 1 for prismatic)
   // Body i's frame in the world (= root link) frame.
   std::vector<Matrix3<Scalar>> Rworld;
   std::vector<Vector3<Scalar>> pworld;  // m

@@ -44,13 +44,12 @@ inline S frobenius(const Matrix3<S>& A, const Matrix3<S>& B) {
   return sum;
 }
 
-// The per-body quantities every sweep needs, after rnea at (q, q̇, q̈) filled `data`.
+// The per-body quantities every sweep needs, after rnea at (q, q̇, q̈) filled `data` (whose
+// joint transforms, sin q and cos q included, are at q).
 template <class S>
-void prepare(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const VectorX<S>& q,
+void prepare(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, [[maybe_unused]] const VectorX<S>& q,
              const VectorX<S>& qd, double mp, const Eigen::Vector3d& gravity) {
   using V3 = Vector3<S>;
-  using std::cos;
-  using std::sin;
   const int n = data.dof();
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -70,7 +69,8 @@ void prepare(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Vect
     if (jc.prismatic) {
       adj.dRdq[k].setZero();  // R constant
     } else {
-      const S c = cos(q(i)), s = sin(q(i));
+      const S& c = data.cosq[k];  // of rnea's joint transforms at this q
+      const S& s = data.sinq[k];
       for (int col = 0; col < 3; ++col)
         for (int r = 0; r < 3; ++r) adj.dRdq[k](r, col) = c * jc.A1(r, col) + s * jc.A2(r, col);
     }
@@ -100,8 +100,8 @@ void sweep(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu
       const V3 p = jc.prismatic ? data.prel[k] : V3(jc.p0.cast<S>());
       const V3& FbarParent = adj.forceBar[k - 1];
       const V3& NbarParent = adj.momentBar[k - 1];
-      const V3 f = mul(R, data.force[k]);                        // N, parent frame
-      const V3 fbar = FbarParent + cross(NbarParent, p);          // F_{i−1} += f; N_{i−1} += p × f
+      const V3 f = mul(R, data.force[k]);                 // N, parent frame
+      const V3 fbar = FbarParent + cross(NbarParent, p);  // F_{i−1} += f; N_{i−1} += p × f
       Fbar += mulT(R, fbar);
       Nbar += mulT(R, NbarParent);
       adj.rotationBar[k] += outer(fbar, data.force[k]) + outer(NbarParent, data.moment[k]);

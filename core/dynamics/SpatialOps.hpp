@@ -84,27 +84,32 @@ inline Matrix3<S> mul(const Matrix3<S>& A, const Matrix3<S>& B) {
 }
 
 // Transform of joint i at position q: rotation parent ← body and body origin in the parent
-// frame (see JointConstants).
+// frame (see JointConstants); for a revolute joint also sin q and cos q (the adjoint sweep's
+// dR/dq uses them), for a prismatic one 0 and 1.
 template <class S>
-inline void jointTransform(const JointConstants& jc, const S& q, Matrix3<S>& R, Vector3<S>& p) {
+inline void jointTransform(const JointConstants& jc, const S& q, Matrix3<S>& R, Vector3<S>& p, S& sinq,
+                           S& cosq) {
   using std::cos;
   using std::sin;
   if (jc.prismatic) {
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) R(r, c) = S(jc.A0(r, c));
     for (int r = 0; r < 3; ++r) p(r) = q * jc.pAxis(r) + jc.p0(r);
+    sinq = S(0.0);
+    cosq = S(1.0);
   } else {
-    const S s = sin(q);
-    const S v = 1.0 - cos(q);
+    sinq = sin(q);
+    cosq = cos(q);
+    const S v = 1.0 - cosq;
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) R(r, c) = s * jc.A1(r, c) + v * jc.A2(r, c) + jc.A0(r, c);
+      for (int c = 0; c < 3; ++c) R(r, c) = sinq * jc.A1(r, c) + v * jc.A2(r, c) + jc.A0(r, c);
     for (int r = 0; r < 3; ++r) p(r) = S(jc.p0(r));
   }
 }
 
-// Every joint's transform at q into data.Rrel and data.prel. For double, skipped when they
-// already hold q's (the same q bit for bit, so the values are those a fresh evaluation
-// gives); an AD scalar's q carries derivatives, and is always evaluated afresh.
+// Every joint's transform at q into data.Rrel, data.prel, data.sinq and data.cosq. For double, skipped when
+// they already hold q's (the same q bit for bit, so the values are those a fresh evaluation gives); an AD
+// scalar's q carries derivatives, and is always evaluated afresh.
 template <class S>
 inline void jointTransforms(DynamicsData<S>& data, const VectorX<S>& q) {
   if constexpr (std::is_same_v<S, double>) {
@@ -112,7 +117,7 @@ inline void jointTransforms(DynamicsData<S>& data, const VectorX<S>& q) {
   }
   for (int i = 0; i < data.dof(); ++i) {
     const auto k = static_cast<std::size_t>(i);
-    jointTransform(data.chain.joints[k], q(i), data.Rrel[k], data.prel[k]);
+    jointTransform(data.chain.joints[k], q(i), data.Rrel[k], data.prel[k], data.sinq[k], data.cosq[k]);
   }
   if constexpr (std::is_same_v<S, double>) data.transformsAt = q;
 }
