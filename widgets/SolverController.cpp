@@ -2,10 +2,15 @@
 
 #include "widgets/TsanHandoff.hpp"
 
+#include <QEvent>
+
+#include <condition_variable>
+#include <mutex>
+
 namespace payload::widgets {
 
 SolverController::SolverController(QObject* parent)
-    : QObject(parent), solveWorker_(new SolverWorker), searchWorker_(new SolverWorker) {
+    : QObject(parent), solveWorker_(new SolverWorker(postGate_)), searchWorker_(new SolverWorker(postGate_)) {
   qRegisterMetaType<ResultPtr>();
   qRegisterMetaType<SearchResultPtr>();
   qRegisterMetaType<TrajectoryPtr>();
@@ -22,35 +27,29 @@ SolverController::SolverController(QObject* parent)
   connect(this, &SolverController::startSolve, solveWorker_, &SolverWorker::solve, Qt::QueuedConnection);
   connect(this, &SolverController::startSearch, searchWorker_, &SolverWorker::search, Qt::QueuedConnection);
 
-  // Each slot below first acquires the worker that released itself right before the emit:
-  // these are queued connections, ordered by QCoreApplication::postEvent (TsanHandoff.hpp).
+  // Queued connections: each arrives as a QEvent::MetaCall event to this controller, ordered
+  // for TSan by the post gate (event() below).
   connect(solveWorker_, &SolverWorker::solved, this, [this](quint64 id, ResultPtr r, TrajectoryPtr t) {
-    tsanAcquire(solveWorker_);
     if (id <= shownSolveId_) return;  // older than what is on screen
     shownSolveId_ = id;
     emit solved(id, r, t);
   });
   connect(solveWorker_, &SolverWorker::progress, this, [this](const SolveProgress& p) {
-    tsanAcquire(solveWorker_);
     if (p.id > shownSolveId_) emit progress(p);
   });
   connect(searchWorker_, &SolverWorker::progress, this, [this](const SolveProgress& p) {
-    tsanAcquire(searchWorker_);
     if (p.id == searchId_) emit progress(p);
   });
   connect(searchWorker_, &SolverWorker::searchAccepted, this,
           [this](quint64 id, SearchKind k, ResultPtr r, TrajectoryPtr t) {
-            tsanAcquire(searchWorker_);
             if (id == searchId_) emit searchAccepted(id, k, r, t);
           });
   connect(searchWorker_, &SolverWorker::searchTried, this,
           [this](quint64 id, SearchKind k, double mp, bool ok) {
-            tsanAcquire(searchWorker_);
             if (id == searchId_) emit searchTried(id, k, mp, ok);
           });
   connect(searchWorker_, &SolverWorker::searchFinished, this,
           [this](quint64 id, SearchKind k, SearchResultPtr r) {
-            tsanAcquire(searchWorker_);
             if (id == searchId_) searchRunning_ = false;
             emit searchFinished(id, k, r);  // also a superseded one: a caller timing cancel needs it
           });
@@ -61,8 +60,36 @@ SolverController::SolverController(QObject* parent)
 
   solveThread_.setObjectName(QStringLiteral("payload-solve"));
   searchThread_.setObjectName(QStringLiteral("payload-search"));
+
+  // Each thread creates its event dispatcher (glib's eventfd) before it emits `started`; every
+  // request posted to it writes that eventfd. Qt publishes the dispatcher with an atomic that
+  // TSan cannot see, so the constructor waits (under 1 ms) until both threads have started,
+  // through a std::mutex that TSan sees: the first request is posted right after it returns.
+  struct Started {
+    std::mutex mutex;
+    std::condition_variable cv;
+    int count = 0;
+  };
+  auto started = std::make_shared<Started>();
+  for (QThread* thread : {&solveThread_, &searchThread_}) {
+    // Direct connections: run in the thread itself, once `started` is emitted there.
+    connect(
+        thread, &QThread::started, thread,
+        [started] {
+          const std::lock_guard lock(started->mutex);
+          ++started->count;
+          started->cv.notify_all();
+        },
+        Qt::DirectConnection);
+    // Last code of ours in the thread: ~SolverController acquires it after QThread::wait(),
+    // which orders what Qt's event loop allocated there (freed by ~QThread in this thread).
+    connect(
+        thread, &QThread::finished, thread, [thread] { tsanRelease(thread); }, Qt::DirectConnection);
+  }
   solveThread_.start();
   searchThread_.start();
+  std::unique_lock lock(started->mutex);
+  started->cv.wait(lock, [&] { return started->count == 2; });
 }
 
 SolverController::~SolverController() {
@@ -76,8 +103,22 @@ SolverController::~SolverController() {
   // every slot); their threads have finished, so deleting them here is safe.
   tsanAcquire(solveWorker_);
   tsanAcquire(searchWorker_);
+  tsanAcquire(&solveThread_);  // released by the threads' `finished` (constructor)
+  tsanAcquire(&searchThread_);
   delete solveWorker_;
   delete searchWorker_;
+}
+
+bool SolverController::event(QEvent* event) {
+  // A worker's queued signal is copied into a QMetaCallEvent inside the emit (its arguments,
+  // Qt's allocations), and Qt reads those copies here before any slot code of ours runs; the
+  // locking that really orders them is Qt's own and invisible to TSan. The worker holds
+  // postGate_ across the whole emit, and this takes it before Qt reads the event: an ordering
+  // TSan sees, and in every build an uncontended lock of microseconds per result.
+  if (event->type() == QEvent::MetaCall) {
+    const std::lock_guard posted(postGate_);
+  }
+  return QObject::event(event);
 }
 
 quint64 SolverController::requestSolve(const OptimalControlProblem& problem, ResultPtr warm,

@@ -12,6 +12,8 @@
 #include <QThread>
 #include <QTimer>
 
+#include <mutex>
+
 namespace payload::widgets {
 
 class SolverController : public QObject {
@@ -50,9 +52,14 @@ class SolverController : public QObject {
   void startSolve(payload::widgets::SolveRequestPtr request);
   void startSearch(payload::widgets::SearchRequestPtr request);
 
+ protected:
+  bool event(QEvent* event) override;
+
  private:
   void dispatchPending();
 
+  // Held by a worker across each emit to this controller, taken by event() (see there).
+  std::mutex postGate_;
   QThread solveThread_, searchThread_;
   SolverWorker* solveWorker_;
   SolverWorker* searchWorker_;

@@ -47,14 +47,14 @@ std::function<void(const OcpProgress&)> progressEmitter(SolverWorker* worker, qu
         s.payload.col(k) = data->payloadPosition;
       }
     }
-    tsanRelease(worker);  // queued signal to the UI thread: postEvent orders it (TsanHandoff.hpp)
+    const std::lock_guard posting(worker->postGate());  // see SolverController::event
     emit worker->progress(s);
   };
 }
 
 }  // namespace
 
-SolverWorker::SolverWorker(QObject* parent) : QObject(parent) {}
+SolverWorker::SolverWorker(std::mutex& postGate, QObject* parent) : QObject(parent), postGate_(&postGate) {}
 
 void SolverWorker::solve(SolveRequestPtr request) {
   tsanAcquire(request.get());  // queued from SolverController::dispatchPending (postEvent)
@@ -80,7 +80,7 @@ void SolverWorker::solve(SolveRequestPtr request) {
   TrajectoryPtr trajectory;
   if (shared->converged())
     trajectory = std::make_shared<const Trajectory>(sampleTrajectory(*shared, kPlotSamples));
-  tsanRelease(this);  // queued signal to the UI thread (postEvent)
+  const std::lock_guard posting(*postGate_);  // see SolverController::event
   emit solved(request->id, shared, trajectory);
 }
 
@@ -93,7 +93,7 @@ void SolverWorker::search(SearchRequestPtr request) {
   if (request->cancel->load()) {
     auto cancelled = std::make_shared<PayloadSearchResult>();
     cancelled->status = "cancelled";
-    tsanRelease(this);  // queued signal to the UI thread (postEvent)
+    const std::lock_guard posting(*postGate_);  // see SolverController::event
     emit searchFinished(id, kind, cancelled);
     return;
   }
@@ -105,15 +105,15 @@ void SolverWorker::search(SearchRequestPtr request) {
     TrajectoryPtr trajectory;
     if (kind == SearchKind::Explicit)
       trajectory = std::make_shared<const Trajectory>(sampleTrajectory(*r, kPlotSamples));
-    tsanRelease(this);  // queued signal to the UI thread (postEvent)
+    const std::lock_guard posting(*postGate_);  // see SolverController::event
     emit searchAccepted(id, kind, r, trajectory);
   };
   options.onTried = [this, id, kind](const OcpResult& r, bool accepted) {
-    tsanRelease(this);  // queued signal to the UI thread (postEvent)
+    const std::lock_guard posting(*postGate_);  // see SolverController::event
     emit searchTried(id, kind, r.problem.mp, accepted);
   };
   auto result = std::make_shared<const PayloadSearchResult>(findMaxPayload(request->problem, options));
-  tsanRelease(this);  // queued signal to the UI thread (postEvent)
+  const std::lock_guard posting(*postGate_);  // see SolverController::event
   emit searchFinished(id, kind, result);
 }
 

@@ -12,6 +12,7 @@
 
 #include <atomic>
 #include <memory>
+#include <mutex>
 
 namespace payload::widgets {
 
@@ -37,7 +38,10 @@ using SearchRequestPtr = std::shared_ptr<const SearchRequest>;
 class SolverWorker : public QObject {
   Q_OBJECT
  public:
-  explicit SolverWorker(QObject* parent = nullptr);
+  // `postGate` is held across every emit of the signals below (queued to the UI thread); the
+  // receiver takes it before Qt reads the event (SolverController::event).
+  explicit SolverWorker(std::mutex& postGate, QObject* parent = nullptr);
+  std::mutex& postGate() const { return *postGate_; }
 
  public slots:
   // Solves one request; skipped when already cancelled (superseded before it started).
@@ -52,6 +56,9 @@ class SolverWorker : public QObject {
   void searchTried(quint64 id, payload::widgets::SearchKind kind, double mp, bool accepted);
   void searchFinished(quint64 id, payload::widgets::SearchKind kind,
                       payload::widgets::SearchResultPtr result);
+
+ private:
+  std::mutex* postGate_;
 };
 
 }  // namespace payload::widgets

@@ -2,7 +2,6 @@
 
 #include "core/direct/LimitTrajectory.hpp"
 #include "core/ocp/OcpResult.hpp"
-#include "widgets/TsanHandoff.hpp"
 
 #include <QThread>
 
@@ -10,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
 
 namespace payload::widgets {
@@ -41,6 +41,18 @@ Project projectWithValue(const Project& base, const std::string& key, double val
   p.urdfPath = base.urdfPath;
   return p;
 }
+
+namespace {
+
+// Orders a queued invokeMethod for ThreadSanitizer. The functor is allocated and filled inside
+// QMetaObject::invokeMethod, after anything a tsanRelease before the call could cover, and
+// Qt's own locking that hands it to the UI thread is invisible to TSan. So the posting thread
+// holds this mutex across the whole invokeMethod call and the functor locks it first, before
+// it reads any capture: a real (uncontended, microseconds) ordering that TSan sees. A file
+// scope object, so that taking it reads nothing the functor holds.
+std::mutex postGate;
+
+}  // namespace
 
 bool limitDependsOn(const std::string& key) {
   for (const char* prefix : {"weights.", "solver.", "payload.", "name"})
@@ -120,11 +132,11 @@ bool SweepRunner::start(const SweepSpec& spec, QString* error) {
             }
             ++done;
             SweepPointPtr shared = point;
-            tsanRelease(shared.get());  // invokeMethod, queued to the UI thread (postEvent)
+            const std::lock_guard posting(postGate);
             QMetaObject::invokeMethod(
                 this,
                 [this, shared] {
-                  tsanAcquire(shared.get());
+                  { const std::lock_guard posted(postGate); }
                   emit pointFinished(shared);
                 },
                 Qt::QueuedConnection);
@@ -136,11 +148,11 @@ bool SweepRunner::start(const SweepSpec& spec, QString* error) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const bool cancelled = cancel->load() || !failure.isEmpty();
     const int count = done.load();
-    tsanRelease(cancel.get());  // invokeMethod, queued to the UI thread (postEvent)
+    const std::lock_guard posting(postGate);
     QMetaObject::invokeMethod(
         this,
         [this, cancelled, count, seconds, failure, cancel] {
-          tsanAcquire(cancel.get());
+          { const std::lock_guard posted(postGate); }
           if (thread_) {
             thread_->wait();
             delete thread_;
@@ -192,11 +204,11 @@ bool LimitRunner::start(const OptimalControlProblem& problem, ResultPtr warm, do
       run->error = QString::fromUtf8(e.what());
     }
     LimitRunPtr shared = run;
-    tsanRelease(shared.get());  // invokeMethod, queued to the UI thread (postEvent)
+    const std::lock_guard posting(postGate);
     QMetaObject::invokeMethod(
         this,
         [this, shared] {
-          tsanAcquire(shared.get());
+          { const std::lock_guard posted(postGate); }
           if (thread_) {
             thread_->wait();
             delete thread_;

@@ -19,3 +19,16 @@ payload_add_qtest(studio_extras test_studio_extras.cpp)
 # The trade-off explorer (issue 7): sweep panel against core's search, cancel, click, limit overlay.
 payload_add_qtest(studio_sweep test_studio_sweep.cpp)
 set_tests_properties(widgets.studio_sweep PROPERTIES TIMEOUT 600)
+
+# The ThreadSanitizer canary (tsan preset only): a race planted in the worker-thread pattern
+# of SolverWorker (a plain member written after a queued emit, read by the UI thread's slot).
+# It passes only when TSan, with tests/tsan.supp in effect, reports that race in its own
+# source: proof that the suppressions and annotations do not hide races of ours.
+if(PAYLOAD_SANITIZE MATCHES "thread")
+  add_executable(tsan_canary tsan_canary.cpp)
+  set_target_properties(tsan_canary PROPERTIES AUTOMOC ON)
+  target_link_libraries(tsan_canary PRIVATE Qt6::Core payload_warnings)
+  add_test(NAME widgets.tsan_canary COMMAND tsan_canary)
+  set_tests_properties(widgets.tsan_canary PROPERTIES LABELS widgets TIMEOUT 60
+                       PASS_REGULAR_EXPRESSION "SUMMARY: ThreadSanitizer: data race [^\n]*tests/widgets/tsan_canary\\.cpp")
+endif()
