@@ -63,8 +63,9 @@ SolverController::SolverController(QObject* parent)
 
   // Each thread creates its event dispatcher (glib's eventfd) before it emits `started`; every
   // request posted to it writes that eventfd. Qt publishes the dispatcher with an atomic that
-  // TSan cannot see, so the constructor waits (under 1 ms) until both threads have started,
-  // through a std::mutex that TSan sees: the first request is posted right after it returns.
+  // TSan cannot see, so the constructor waits until both threads have started (as long as a
+  // thread start takes), through a std::mutex that TSan sees: the first request is posted
+  // right after it returns.
   struct Started {
     std::mutex mutex;
     std::condition_variable cv;

@@ -8,6 +8,11 @@
 // slot, on the same address p (the result object or the worker). Every use names the Qt
 // mechanism that orders it. Without TSan (every normal build) both are empty inline functions.
 // Only for orderings Qt really gives: a race with no such ordering is fixed, not annotated.
+// A release before the post does not cover what the post itself writes (a queued signal's
+// copied arguments, invokeMethod's functor, Qt's event) nor what Qt reads before the slot's
+// first line; where TSan reported that, a "post gate" is used instead: a std::mutex held
+// across the whole emit/invokeMethod and taken by the receiver before Qt reads the event
+// (SolverController::event, SweepRunner.cpp).
 
 #if defined(__SANITIZE_THREAD__)
 #include <sanitizer/tsan_interface.h>
