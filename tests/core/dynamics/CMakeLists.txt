@@ -10,12 +10,18 @@ payload_add_gtest(core_dynamics_tests core
 )
 
 # orocos-kdl as an independent peer (test-only dependency, never linked into payload_core).
-find_package(orocos_kdl REQUIRED)
-payload_add_gtest(core_dynamics_kdl_tests core
-  test_kdl_peer.cpp
-)
-target_include_directories(core_dynamics_kdl_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(core_dynamics_kdl_tests PRIVATE ${orocos_kdl_LIBRARIES})
+# Not with PAYLOAD_ARCH: Debian's libkdl is built for the default instruction set, and its
+# Eigen objects then have another alignment than ours (AVX: 32 bytes), which crashes.
+if(NOT PAYLOAD_ARCH)
+  find_package(orocos_kdl REQUIRED)
+  payload_add_gtest(core_dynamics_kdl_tests core
+    test_kdl_peer.cpp
+  )
+  target_include_directories(core_dynamics_kdl_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(core_dynamics_kdl_tests PRIVATE ${orocos_kdl_LIBRARIES})
+else()
+  message(STATUS "PAYLOAD_ARCH=${PAYLOAD_ARCH}: the KDL peer test is left out (libkdl's Eigen ABI)")
+endif()
 
 # Counts heap allocations in the hot path (replaces the global allocation functions, which
 # the sanitizers' runtimes replace too: not built in sanitizer builds).
