@@ -10,7 +10,9 @@ set(PAYLOAD_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined or thre
 # Instruction set. Empty (the default): the compiler's default target, a binary that runs on
 # any x86-64. A level such as x86-64-v3 (AVX2 and FMA) makes the solver faster
 # (docs/performance.md) but the binary then stops with "illegal instruction" on an older CPU;
-# the results differ from the default build's in the last bits (fused multiply-adds). A library
+# the results differ from the default build's in the last bits (fused multiply-adds). The check
+# below is the compiler's, not this CPU's: a level the CPU lacks configures and builds, and
+# then every test dies with "illegal instruction". A library
 # whose interface holds Eigen objects must be built the same way (Debian's libkdl is not: its
 # peer test is then left out).
 set(PAYLOAD_ARCH "" CACHE STRING "Instruction set for -march, e.g. x86-64-v3 or native (empty: compiler default)")

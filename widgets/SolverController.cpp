@@ -4,6 +4,7 @@
 
 #include <QEvent>
 
+#include <chrono>
 #include <condition_variable>
 #include <mutex>
 
@@ -89,8 +90,12 @@ SolverController::SolverController(QObject* parent)
   }
   solveThread_.start();
   searchThread_.start();
+  // Bounded: a thread that could not start (QThread::start only warns when pthread_create
+  // fails) never emits `started`, and the UI must not hang on it; requests then wait in its
+  // queue, as they did before this wait existed.
   std::unique_lock lock(started->mutex);
-  started->cv.wait(lock, [&] { return started->count == 2; });
+  if (!started->cv.wait_for(lock, std::chrono::seconds(5), [&] { return started->count == 2; }))
+    qWarning("SolverController: a solver thread did not start within 5 s");
 }
 
 SolverController::~SolverController() {

@@ -51,7 +51,7 @@ struct DynamicsData {
 
   int dof() const { return chain.dof(); }
 
-  ChainConstants chain;
+  ChainConstants chain;  // fixed after construction: the cached joint transforms depend on it
 
   // Kinematics. Body i's frame in its parent's (body i−1, or the root link for i = 0).
   std::vector<Matrix3<Scalar>> Rrel;  // rotation parent ← body

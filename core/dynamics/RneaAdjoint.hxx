@@ -11,8 +11,6 @@
 #include "core/dynamics/RneaAdjoint.hpp"
 #include "core/dynamics/SpatialOps.hpp"
 
-#include <cmath>
-
 namespace payload::adjoint {
 
 using spatial::cross;

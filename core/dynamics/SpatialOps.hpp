@@ -108,8 +108,9 @@ inline void jointTransform(const JointConstants& jc, const S& q, Matrix3<S>& R, 
 }
 
 // Every joint's transform at q into data.Rrel, data.prel, data.sinq and data.cosq. For double, skipped when
-// they already hold q's (the same q bit for bit, so the values are those a fresh evaluation gives); an AD
-// scalar's q carries derivatives, and is always evaluated afresh.
+// they already hold q's (q compared with ==, so the values are those a fresh evaluation gives, but for the
+// sign of a zero: −0.0 == +0.0); an AD scalar's q carries derivatives, and is always evaluated afresh.
+// The key covers q only: data.chain must not change after construction (DynamicsData.hpp).
 template <class S>
 inline void jointTransforms(DynamicsData<S>& data, const VectorX<S>& q) {
   if constexpr (std::is_same_v<S, double>) {

@@ -12,6 +12,13 @@ endfunction()
 
 payload_add_qtest(studio_window test_studio_window.cpp)
 payload_add_qtest(studio_search test_studio_search.cpp)
+# Its cancel-latency bound is scaled under a sanitizer, as core_fault_tests' are (ASan ≈ 2–3×,
+# TSan ≈ 5–15× slower; under TSan 100 ms was exceeded with the machine loaded: 132–151 ms).
+if(PAYLOAD_SANITIZE MATCHES "thread")
+  target_compile_definitions(studio_search PRIVATE PAYLOAD_TIME_FACTOR=10)
+elseif(PAYLOAD_SANITIZE)
+  target_compile_definitions(studio_search PRIVATE PAYLOAD_TIME_FACTOR=4)
+endif()
 # The CSV test compares with payload-cli's own output.
 target_compile_definitions(studio_search PRIVATE PAYLOAD_CLI="$<TARGET_FILE:payload-cli>")
 add_dependencies(studio_search payload-cli)
@@ -29,6 +36,9 @@ if(PAYLOAD_SANITIZE MATCHES "thread")
   set_target_properties(tsan_canary PROPERTIES AUTOMOC ON)
   target_link_libraries(tsan_canary PRIVATE Qt6::Core payload_warnings)
   add_test(NAME widgets.tsan_canary COMMAND tsan_canary)
+  # The suppressions set here, not only by the tsan test preset: the canary must prove them
+  # in effect however it is run (and a log_path would take the report out of its output).
   set_tests_properties(widgets.tsan_canary PROPERTIES LABELS widgets TIMEOUT 60
+                       ENVIRONMENT "TSAN_OPTIONS=second_deadlock_stack=1 history_size=4 suppressions=${PROJECT_SOURCE_DIR}/tests/tsan.supp"
                        PASS_REGULAR_EXPRESSION "SUMMARY: ThreadSanitizer: data race [^\n]*tests/widgets/tsan_canary\\.cpp")
 endif()

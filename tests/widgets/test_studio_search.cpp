@@ -24,6 +24,12 @@
 using namespace payload;
 
 namespace {
+
+#ifndef PAYLOAD_TIME_FACTOR
+#define PAYLOAD_TIME_FACTOR 1
+#endif
+constexpr qint64 kTimeFactor = PAYLOAD_TIME_FACTOR;  // a sanitizer's slowdown, 1 otherwise
+
 std::string readAll(const QString& path) {
   QFile f(path);
   if (!f.open(QIODevice::ReadOnly)) return {};
@@ -109,7 +115,11 @@ class StudioSearchTest : public QObject {
     window.cancelSearch();
     QTRY_VERIFY_WITH_TIMEOUT(stoppedAfter >= 0, 5000);
     qInfo("cancel → finished signal: %lld ms", stoppedAfter);
-    QVERIFY2(stoppedAfter <= 100, qPrintable(QStringLiteral("stopped %1 ms after cancel").arg(stoppedAfter)));
+    // 100 ms, times the sanitizer's slowdown factor (1 in a normal build; tests/widgets/CMakeLists.txt).
+    constexpr qint64 kBound = 100 * kTimeFactor;  // ms
+    QVERIFY2(
+        stoppedAfter <= kBound,
+        qPrintable(QStringLiteral("stopped %1 ms after cancel (bound %2 ms)").arg(stoppedAfter).arg(kBound)));
     QVERIFY(window.panel()->findMaxButton()->isEnabled());
   }
 
