@@ -123,6 +123,29 @@ class StudioSearchTest : public QObject {
     QVERIFY(window.panel()->findMaxButton()->isEnabled());
   }
 
+  void savedProjectReopens() {
+    QTemporaryDir dir;
+    app::MainWindow window;
+    window.setLiveMaxPayload(false);
+    QVERIFY(test::waitForSolution(window));
+    window.panel()->mp()->spinBox()->setValue(3.5);
+    QTRY_VERIFY_WITH_TIMEOUT(window.currentResult()->problem.mp == 3.5, 20000);
+    const QString path = dir.filePath(QStringLiteral("saved.json"));
+    QVERIFY(window.saveProjectTo(path));
+    // The saved file is a project core reads back, URDF beside it, with the edited payload.
+    const Project p = loadProjectFile(path.toStdString());
+    QCOMPARE(p.mp, 3.5);
+    app::MainWindow second;
+    second.setLiveMaxPayload(false);
+    QVERIFY(second.openProject(path));
+    const widgets::ResultPtr r = test::waitForSolution(second);
+    QVERIFY(r && r->converged());
+    QCOMPARE(r->problem.mp, 3.5);
+  }
+
+  // Last: its QProcess child is started from this multi-threaded process, and under TSan
+  // (which shares its thread state with a child started that way) the UI thread goes
+  // unchecked after that fork (docs/reliability.md, die_after_fork).
   void csvExportEqualsCoreAndCli() {
     QTemporaryDir dir;
     app::MainWindow window;
@@ -145,26 +168,6 @@ class StudioSearchTest : public QObject {
     QVERIFY(process.waitForFinished(30000));
     QCOMPARE(process.exitCode(), 0);
     QVERIFY2(readAll(cli) == exported, "payload-cli solve --csv differs from the window's export");
-  }
-
-  void savedProjectReopens() {
-    QTemporaryDir dir;
-    app::MainWindow window;
-    window.setLiveMaxPayload(false);
-    QVERIFY(test::waitForSolution(window));
-    window.panel()->mp()->spinBox()->setValue(3.5);
-    QTRY_VERIFY_WITH_TIMEOUT(window.currentResult()->problem.mp == 3.5, 20000);
-    const QString path = dir.filePath(QStringLiteral("saved.json"));
-    QVERIFY(window.saveProjectTo(path));
-    // The saved file is a project core reads back, URDF beside it, with the edited payload.
-    const Project p = loadProjectFile(path.toStdString());
-    QCOMPARE(p.mp, 3.5);
-    app::MainWindow second;
-    second.setLiveMaxPayload(false);
-    QVERIFY(second.openProject(path));
-    const widgets::ResultPtr r = test::waitForSolution(second);
-    QVERIFY(r && r->converged());
-    QCOMPARE(r->problem.mp, 3.5);
   }
 };
 
