@@ -50,7 +50,7 @@ class DerivativeEngineN final : public DerivativeEngine {
       for (int j = 0; j < m; ++j) a1_(i).d[j] = A(i, j);
     }
     rnea(model, data1_, q1_, qd1_, a1_, mp, model.gravity);
-    adjoint::prepare(data1_, adjoint1_, q1_, qd1_, mp, model.gravity);
+    adjoint::prepare(data1_, adjoint1_, qd1_, mp, model.gravity);
     adjoint::sweep(data1_, adjoint1_, mu, grad1_);
     for (int r = 0; r < m; ++r)
       for (int c = 0; c < m; ++c) H(r, c) = grad1_(r).d[c];

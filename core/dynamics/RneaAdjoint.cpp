@@ -30,7 +30,7 @@ double rneaGradient(const RobotModel& model, DynamicsData<double>& data, RneaAdj
   if (mu.size() != n) throw std::invalid_argument("rneaGradient: mu must have one entry per joint");
   rnea<double>(model, data, q, qd, qdd, mp, gravity);
   if (grad.size() != 2 * n) grad.resize(2 * n);
-  adjoint::prepare(data, adj, q, qd, mp, gravity);
+  adjoint::prepare(data, adj, qd, mp, gravity);
   adjoint::sweep(data, adj, mu, grad);
   return mu.dot(data.tau);
 }
@@ -42,7 +42,7 @@ void rneaJacobianReverse(const RobotModel& model, DynamicsData<double>& data, Rn
   const int n = data.dof();
   rnea<double>(model, data, q, qd, qdd, mp, gravity);
   if (dtau_dX.rows() != n || dtau_dX.cols() != 2 * n) dtau_dX.resize(n, 2 * n);
-  adjoint::prepare(data, adj, q, qd, mp, gravity);
+  adjoint::prepare(data, adj, qd, mp, gravity);
   Eigen::VectorXd& unit = adj.unit;
   for (int i = 0; i < n; ++i) {
     unit.setZero();

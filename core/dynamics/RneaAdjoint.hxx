@@ -45,8 +45,8 @@ inline S frobenius(const Matrix3<S>& A, const Matrix3<S>& B) {
 // The per-body quantities every sweep needs, after rnea at (q, q̇, q̈) filled `data` (whose
 // joint transforms, sin q and cos q included, are at q).
 template <class S>
-void prepare(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, [[maybe_unused]] const VectorX<S>& q,
-             const VectorX<S>& qd, double mp, const Eigen::Vector3d& gravity) {
+void prepare(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const VectorX<S>& qd, double mp,
+             const Eigen::Vector3d& gravity) {
   using V3 = Vector3<S>;
   const int n = data.dof();
   for (int i = 0; i < n; ++i) {
