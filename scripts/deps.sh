@@ -15,23 +15,8 @@ packages=(
   clang libclang-rt-14-dev
 )
 
-as_root() {
-  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
-}
-
-missing=()
-for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$p")
-  fi
-done
-
-if [ "${#missing[@]}" -gt 0 ]; then
-  echo "deps: installing ${#missing[@]} Debian packages: ${missing[*]}" >&2
-  as_root apt-get update -q
-  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
-else
-  echo "deps: all Debian packages present" >&2
-fi
+# shellcheck source=lib/debian-packages.sh
+. "$here/scripts/lib/debian-packages.sh"
+install_debian_packages deps "${packages[@]}"
 
 "$here/scripts/qwt.sh"

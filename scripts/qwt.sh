@@ -14,6 +14,8 @@ prefix="$deps/qwt-$version"
 tarball_name="qwt_$version.orig.tar.bz2"
 sha256=dcb085896c28aaec5518cbc08c0ee2b4e60ada7ac929d82639f6189851a6129a
 stamp="$prefix/.payload-studio-built"
+# shellcheck source=lib/debian-source.sh
+. "$here/scripts/lib/debian-source.sh"
 
 if dpkg-query -W -f='${Status}' libqwt-qt6-dev 2>/dev/null | grep -q "install ok installed" \
    || pkg-config --exists Qt6Qwt6 2>/dev/null; then
@@ -50,38 +52,16 @@ MSG
   exit 1
 }
 
-archive_uri() {
-  # The main Debian archive URI of this machine's apt sources (deb822 or one-line form),
-  # skipping the security archive.
-  local uri=""
-  if compgen -G "/etc/apt/sources.list.d/*.sources" >/dev/null; then
-    uri=$(awk 'tolower($1)=="uris:" {for (i=2;i<=NF;i++) print $i}' /etc/apt/sources.list.d/*.sources \
-          | grep -v -- '-security' | grep '/debian/\?$' | head -n 1 || true)
-  fi
-  if [ -z "$uri" ] && [ -f /etc/apt/sources.list ]; then
-    uri=$(awk '$1=="deb" {for (i=2;i<=NF;i++) if ($i ~ /^(https?|ftp|file):/) {print $i; break}}' /etc/apt/sources.list \
-          | grep -v -- '-security' | head -n 1 || true)
-  fi
-  echo "$uri"
-}
-
 if ! have_tarball; then
   rm -f "$tarball"
-  uri=$(archive_uri)
+  uri=$(debian_archive_uri)
   [ -n "$uri" ] || fail_fetch "no Debian archive found in the apt sources"
-  aptdir="$deps/apt"
-  rm -rf "$aptdir"
-  mkdir -p "$aptdir/lists/partial" "$aptdir/cache/archives/partial" "$aptdir/sources.list.d"
-  keyring=/usr/share/keyrings/debian-archive-keyring.gpg
-  echo "deb-src [signed-by=$keyring] $uri unstable main" > "$aptdir/sources.list"
-  aptopts=(-o "Dir::Etc::SourceList=$aptdir/sources.list" -o "Dir::Etc::SourceParts=$aptdir/sources.list.d"
-           -o "Dir::State::Lists=$aptdir/lists" -o "Dir::Cache=$aptdir/cache" -o "Debug::NoLocking=1")
   echo "qwt: reading the unstable suite's source index" >&2
-  apt-get "${aptopts[@]}" -q update >&2 || fail_fetch "apt-get update of the private source list failed"
-  src_uri=$(apt-get "${aptopts[@]}" --print-uris source "qwt=$version-*" 2>/dev/null \
+  debian_source_lists "$deps/apt" "$uri" unstable || fail_fetch "apt-get update of the private source list failed"
+  src_uri=$(apt-get "${debian_apt_options[@]}" --print-uris source "qwt=$version-*" 2>/dev/null \
             | grep -o "'[^']*$tarball_name'" | tr -d "'" | head -n 1 || true)
   if [ -z "$src_uri" ]; then
-    src_uri=$(apt-get "${aptopts[@]}" --print-uris source qwt 2>/dev/null \
+    src_uri=$(apt-get "${debian_apt_options[@]}" --print-uris source qwt 2>/dev/null \
               | grep -o "'[^']*$tarball_name'" | tr -d "'" | head -n 1 || true)
   fi
   [ -n "$src_uri" ] || fail_fetch "the source package qwt does not list $tarball_name"

@@ -15,6 +15,7 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <dlfcn.h>
 
 namespace {
 
@@ -57,6 +58,11 @@ int main(int argc, char** argv) {
   thread.quit();
   thread.wait();
   std::printf("tsan_canary: worker wrote, UI thread read %d (exit %d)\n", seen, rc);
+  // Which QtCore ran: the system's, or the TSan-built one of scripts/qt-tsan.sh (the tsan
+  // preset's LD_LIBRARY_PATH), whose locks TSan sees.
+  Dl_info qt{};
+  if (dladdr(reinterpret_cast<const void*>(&qVersion), &qt) != 0 && qt.dli_fname)
+    std::printf("tsan_canary: Qt %s from %s\n", qVersion(), qt.dli_fname);
   return rc;
 }
 
