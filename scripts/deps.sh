@@ -15,7 +15,7 @@ packages=(
   clang libclang-rt-14-dev
 )
 
-# shellcheck source=lib/debian-packages.sh
+# shellcheck source=SCRIPTDIR/lib/debian-packages.sh
 . "$here/scripts/lib/debian-packages.sh"
 install_debian_packages deps "${packages[@]}"
 

@@ -12,12 +12,13 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 deps="$here/.deps"
 prefix="$deps/qt-tsan"
 stamp="$prefix/.payload-studio-built"
-# shellcheck source=lib/debian-source.sh
+# shellcheck source=SCRIPTDIR/lib/debian-source.sh
 . "$here/scripts/lib/debian-source.sh"
-# shellcheck source=lib/debian-packages.sh
+# shellcheck source=SCRIPTDIR/lib/debian-packages.sh
 . "$here/scripts/lib/debian-packages.sh"
 
-version=$(dpkg-query -W -f='${Version}' libqt6core6 2>/dev/null || true)
+# The source version (a binary-only rebuild's "+bN" is not part of it).
+version=$(dpkg-query -W -f='${source:Version}' libqt6core6 2>/dev/null || true)
 [ -n "$version" ] || { echo "qt-tsan: libqt6core6 is not installed (run scripts/deps.sh)" >&2; exit 1; }
 upstream=${version%%+*}
 upstream=${upstream%%-*}
@@ -47,6 +48,7 @@ if [ ! -f "$dsc" ]; then
   [ -n "$codename" ] || fail "no VERSION_CODENAME in /etc/os-release"
   echo "qt-tsan: fetching the source of qt6-base $version ($codename)" >&2
   debian_source_lists "$work/apt" "$uri" "$codename" "$codename-updates" \
+    || debian_source_lists "$work/apt" "$uri" "$codename" \
     || fail "apt-get update of the private source list failed"
   # apt checks every file against the signed source index.
   ( cd "$work" && apt-get "${debian_apt_options[@]}" -q --download-only source "qt6-base=$version" >&2 ) \
@@ -83,7 +85,9 @@ cmake --build "$build" -j"$jobs" --target Core Gui Widgets OpenGL OpenGLWidgets 
   || fail "building Qt failed (see the output above)"
 rm -rf "$prefix"
 mkdir -p "$prefix/lib" "$prefix/plugins/platforms"
-cp -a "$build"/lib/libQt6*.so* "$prefix/lib/"
+for module in Core Gui Widgets OpenGL OpenGLWidgets Test; do
+  cp -a "$build/lib/libQt6$module.so"* "$prefix/lib/"
+done
 cp -a "$build/plugins/platforms/libqoffscreen.so" "$prefix/plugins/platforms/"
 echo "$version" > "$stamp"
 intact || fail "the build finished but $prefix is incomplete"

@@ -14,7 +14,7 @@ prefix="$deps/qwt-$version"
 tarball_name="qwt_$version.orig.tar.bz2"
 sha256=dcb085896c28aaec5518cbc08c0ee2b4e60ada7ac929d82639f6189851a6129a
 stamp="$prefix/.payload-studio-built"
-# shellcheck source=lib/debian-source.sh
+# shellcheck source=SCRIPTDIR/lib/debian-source.sh
 . "$here/scripts/lib/debian-source.sh"
 
 if dpkg-query -W -f='${Status}' libqwt-qt6-dev 2>/dev/null | grep -q "install ok installed" \

@@ -14,7 +14,7 @@ if [ "$preset" = tsan ]; then
     echo "test.sh: no ThreadSanitizer-built Qt in .deps/qt-tsan (scripts/qt-tsan.sh builds it):" \
          "the GUI tests run on the system's Qt, and TSan reports races inside Qt it cannot see" \
          "the locks of (docs/reliability.md)" >&2
-  elif [ "$(cat "$qt_tsan_stamp")" != "$(dpkg-query -W -f='${Version}' libqt6core6 2>/dev/null)" ]; then
+  elif [ "$(cat "$qt_tsan_stamp")" != "$(dpkg-query -W -f='${source:Version}' libqt6core6 2>/dev/null)" ]; then
     echo "test.sh: .deps/qt-tsan was built from another Qt version than the installed one:" \
          "run scripts/qt-tsan.sh again" >&2
   fi

@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Sourced by scripts/deps.sh and scripts/qt-tsan.sh.
 # install_debian_packages TAG PACKAGE...: installs those of the Debian packages that are
 # missing (as root, or through sudo), and says which; TAG prefixes the messages.

@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Sourced by the scripts that fetch a Debian source package (scripts/qwt.sh,
 # scripts/qt-tsan.sh). Reads the host of this machine's own apt configuration, never
 # writes one into the repository, and keeps apt's lists in a private folder so that the
@@ -23,11 +24,12 @@ debian_archive_uri() {
 debian_source_lists() {
   local dir="$1" uri="$2" suite
   shift 2
-  rm -rf "$dir"
-  mkdir -p "$dir/lists/partial" "$dir/cache/archives/partial" "$dir/sources.list.d"
-  : > "$dir/sources.list"
+  rm -rf "$dir" || return 1
+  mkdir -p "$dir/lists/partial" "$dir/cache/archives/partial" "$dir/sources.list.d" || return 1
+  : > "$dir/sources.list" || return 1
   for suite in "$@"; do
-    echo "deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] $uri $suite main" >> "$dir/sources.list"
+    echo "deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] $uri $suite main" >> "$dir/sources.list" \
+      || return 1
   done
   debian_apt_options=(-o "Dir::Etc::SourceList=$dir/sources.list" -o "Dir::Etc::SourceParts=$dir/sources.list.d"
                       -o "Dir::State::Lists=$dir/lists" -o "Dir::Cache=$dir/cache" -o "Debug::NoLocking=1")

@@ -14,8 +14,12 @@ payload_add_qtest(studio_window test_studio_window.cpp)
 payload_add_qtest(studio_search test_studio_search.cpp)
 # Its cancel-latency bound is scaled under a sanitizer, as core_fault_tests' are (ASan ≈ 2–3×,
 # TSan ≈ 5–15× slower; under TSan 100 ms was exceeded with the machine loaded: 132–151 ms).
+# On the TSan-built Qt of the tsan preset, Qt's own code on both threads (queued signals, the
+# event loop, the painting the UI thread does before it takes the result) is instrumented too:
+# 451–1043 ms measured against 39 ms on the system's Qt, the same build-tsan binary
+# (docs/reliability.md), hence 30 there.
 if(PAYLOAD_SANITIZE MATCHES "thread")
-  target_compile_definitions(studio_search PRIVATE PAYLOAD_TIME_FACTOR=10)
+  target_compile_definitions(studio_search PRIVATE PAYLOAD_TIME_FACTOR=30)
 elseif(PAYLOAD_SANITIZE)
   target_compile_definitions(studio_search PRIVATE PAYLOAD_TIME_FACTOR=4)
 endif()

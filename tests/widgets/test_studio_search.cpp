@@ -113,7 +113,9 @@ class StudioSearchTest : public QObject {
     QVERIFY(accepted.wait(20000));  // the search is under way
     clock.start();
     window.cancelSearch();
-    QTRY_VERIFY_WITH_TIMEOUT(stoppedAfter >= 0, 5000);
+    // Wait 5 s (times the factor, within ctest's 120 s timeout of the executable) for the stop.
+    constexpr int kStopWait = static_cast<int>(5000 * kTimeFactor < 60000 ? 5000 * kTimeFactor : 60000);  // ms
+    QTRY_VERIFY_WITH_TIMEOUT(stoppedAfter >= 0, kStopWait);
     qInfo("cancel → finished signal: %lld ms", stoppedAfter);
     // 100 ms, times the sanitizer's slowdown factor (1 in a normal build; tests/widgets/CMakeLists.txt).
     constexpr qint64 kBound = 100 * kTimeFactor;  // ms
