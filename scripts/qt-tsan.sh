@@ -5,7 +5,8 @@
 # CMakePresets.json), so that TSan sees Qt's own locks, queues and thread pool. Only the
 # modules the app uses are built (Core, Gui, Widgets, OpenGL, OpenGLWidgets, Test) and the
 # offscreen platform. Built once (about an hour on two cores, 1.5 GB of disk while building);
-# a second run only checks. Not needed by CI or by any other preset. docs/reliability.md.
+# a second run only checks; `--check` checks without building. Not needed by CI or by any
+# other preset. docs/reliability.md.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -30,6 +31,15 @@ intact() {
 if intact; then
   echo "qt-tsan: $prefix holds Qt $version built with ThreadSanitizer" >&2
   exit 0
+fi
+# `--check`: only say whether it is there (scripts/test.sh asks before a tsan run).
+if [ "${1:-}" = --check ]; then
+  if [ -f "$stamp" ]; then
+    echo "qt-tsan: $prefix was built from Qt $(cat "$stamp"), not the installed $version: run scripts/qt-tsan.sh" >&2
+  else
+    echo "qt-tsan: no ThreadSanitizer-built Qt in $prefix (scripts/qt-tsan.sh builds it)" >&2
+  fi
+  exit 1
 fi
 
 fail() { echo "qt-tsan: $1" >&2; exit 1; }

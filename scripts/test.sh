@@ -8,16 +8,9 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 preset="${1:-default}"
 shift || true
 "$here/scripts/build.sh" "$preset"
-if [ "$preset" = tsan ]; then
-  qt_tsan_stamp="$here/.deps/qt-tsan/.payload-studio-built"
-  if [ ! -f "$qt_tsan_stamp" ]; then
-    echo "test.sh: no ThreadSanitizer-built Qt in .deps/qt-tsan (scripts/qt-tsan.sh builds it):" \
-         "the GUI tests run on the system's Qt, and TSan reports races inside Qt it cannot see" \
-         "the locks of (docs/reliability.md)" >&2
-  elif [ "$(cat "$qt_tsan_stamp")" != "$(dpkg-query -W -f='${source:Version}' libqt6core6 2>/dev/null)" ]; then
-    echo "test.sh: .deps/qt-tsan was built from another Qt version than the installed one:" \
-         "run scripts/qt-tsan.sh again" >&2
-  fi
+if [ "$preset" = tsan ] && ! "$here/scripts/qt-tsan.sh" --check; then
+  echo "test.sh: the GUI tests run on the system's Qt, and TSan reports races inside Qt it" \
+       "cannot see the locks of (docs/reliability.md)" >&2
 fi
 cd "$here"
 export QT_QPA_PLATFORM=offscreen

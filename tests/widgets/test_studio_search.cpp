@@ -21,6 +21,8 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 
+#include <algorithm>
+
 using namespace payload;
 
 namespace {
@@ -114,7 +116,7 @@ class StudioSearchTest : public QObject {
     clock.start();
     window.cancelSearch();
     // Wait 5 s (times the factor, within ctest's 120 s timeout of the executable) for the stop.
-    constexpr int kStopWait = static_cast<int>(5000 * kTimeFactor < 60000 ? 5000 * kTimeFactor : 60000);  // ms
+    constexpr int kStopWait = static_cast<int>(std::min<qint64>(5000 * kTimeFactor, 60000));  // ms
     QTRY_VERIFY_WITH_TIMEOUT(stoppedAfter >= 0, kStopWait);
     qInfo("cancel → finished signal: %lld ms", stoppedAfter);
     // 100 ms, times the sanitizer's slowdown factor (1 in a normal build; tests/widgets/CMakeLists.txt).
