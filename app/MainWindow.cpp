@@ -48,6 +48,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), controller_(new S
   liveTimer_.setSingleShot(true);
   liveTimer_.setInterval(300);  // ms of rest after the last change
   connect(&liveTimer_, &QTimer::timeout, this, &MainWindow::startLiveSearch);
+  searchPlotTimer_.setSingleShot(true);
+  searchPlotTimer_.setInterval(50);  // ms: at most 20 overlay redraws a second while searching
+  connect(&searchPlotTimer_, &QTimer::timeout, this, &MainWindow::refreshPlots);
   playTimer_.setInterval(30);  // ms
   connect(&playTimer_, &QTimer::timeout, this, [this] {
     if (!shownTrajectory_) return;

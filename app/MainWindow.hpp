@@ -185,6 +185,9 @@ class MainWindow : public QMainWindow {
   int overlayCount_ = 0;
 
   QTimer liveTimer_;  // waits for the sliders to rest before the live maximum payload
+  // Coalesces the plot refreshes of a search's accepted payloads: a fast search (small step)
+  // accepts hundreds a second, and redrawing every overlay for each would freeze the window.
+  QTimer searchPlotTimer_;
   bool liveMaxPayload_ = true;
   double searchStep_ = 0.5, searchAccuracy_ = 0.01;  // kg, for the progress bar
   QTimer playTimer_;

@@ -74,6 +74,7 @@ void MainWindow::findMaxPayload() {
     for (const Pinned& p : pinned_) addRunItem(p.label, p.colour);
     overlayCount_ = static_cast<int>(pinned_.size());
   }
+  searchPlotTimer_.stop();
   refreshPlots();
   searchStep_ = project_.solver.step;
   searchAccuracy_ = project_.solver.payloadAccuracy;
@@ -95,7 +96,7 @@ void MainWindow::onSearchAccepted(quint64, SearchKind kind, ResultPtr result, Tr
   searchRuns_.push_back({result, trajectory, label, colour});
   addRunItem(label + tr(" (search)"), colour);
   panel_->setMaxPayloadBusy(tr("mp_max ≥ %1 kg (searching…)").arg(result->problem.mp, 0, 'f', 3));
-  refreshPlots();
+  if (!searchPlotTimer_.isActive()) searchPlotTimer_.start();  // refreshPlots() soon, once
 }
 
 void MainWindow::onSearchTried(quint64, SearchKind kind, double mp, bool accepted) {
@@ -109,6 +110,10 @@ void MainWindow::onSearchTried(quint64, SearchKind kind, double mp, bool accepte
 }
 
 void MainWindow::onSearchFinished(quint64 id, SearchKind kind, SearchResultPtr result) {
+  if (searchPlotTimer_.isActive()) {  // the accepted payloads not drawn yet
+    searchPlotTimer_.stop();
+    refreshPlots();
+  }
   emit searchFinished(kind, result);
   if (id != controller_->latestSearchId()) return;  // superseded
   const PayloadSearchResult& r = *result;

@@ -38,16 +38,19 @@ SolverController::SolverController(QObject* parent)
   connect(solveWorker_, &SolverWorker::progress, this, [this](const SolveProgress& p) {
     if (p.id > shownSolveId_) emit progress(p);
   });
+  // After cancelSearch() nothing more of that search is shown but its end: results it queued
+  // before it saw the flag are dropped here (a fast search queues hundreds, and drawing
+  // them would hold the cancel's finished signal back).
   connect(searchWorker_, &SolverWorker::progress, this, [this](const SolveProgress& p) {
-    if (p.id == searchId_) emit progress(p);
+    if (p.id == searchId_ && p.id != cancelledSearchId_) emit progress(p);
   });
   connect(searchWorker_, &SolverWorker::searchAccepted, this,
           [this](quint64 id, SearchKind k, ResultPtr r, TrajectoryPtr t) {
-            if (id == searchId_) emit searchAccepted(id, k, r, t);
+            if (id == searchId_ && id != cancelledSearchId_) emit searchAccepted(id, k, r, t);
           });
   connect(searchWorker_, &SolverWorker::searchTried, this,
           [this](quint64 id, SearchKind k, double mp, bool ok) {
-            if (id == searchId_) emit searchTried(id, k, mp, ok);
+            if (id == searchId_ && id != cancelledSearchId_) emit searchTried(id, k, mp, ok);
           });
   connect(searchWorker_, &SolverWorker::searchFinished, this,
           [this](quint64 id, SearchKind k, SearchResultPtr r) {
@@ -186,6 +189,7 @@ quint64 SolverController::requestSearch(SearchKind kind, const OptimalControlPro
 
 void SolverController::cancelSearch() {
   if (runningSearchCancel_) runningSearchCancel_->store(true);
+  if (searchRunning_) cancelledSearchId_ = searchId_;
 }
 
 }  // namespace payload::widgets

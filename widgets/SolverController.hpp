@@ -70,6 +70,7 @@ class SolverController : public QObject {
   quint64 solveId_ = 0;
   quint64 shownSolveId_ = 0;  // newest result forwarded; older ones are dropped
   quint64 searchId_ = 0;
+  quint64 cancelledSearchId_ = 0;  // the search cancelSearch() stopped: its queued results are dropped
   bool searchRunning_ = false;
   SearchKind searchKind_ = SearchKind::Live;
 };

@@ -3,6 +3,7 @@
 #include "app/cli/CliProject.hpp"
 
 #include "core/bvp/BvpSolution.hpp"
+#include "core/dynamics/DynamicsWorkspace.hpp"
 #include "core/io/AtomicFile.hpp"
 #include "core/io/Project.hpp"
 #include "core/io/TrajectoryCsv.hpp"
@@ -174,6 +175,7 @@ int solveBody(const SolveArguments& a) {
               {"time_s", r.time_s}};
     j.update(statsJson(r));
     j["method"] = methodName(l.project.solver.method);
+    j["dynamics_kernel"] = dynamicsKernelName(*l.problem.model);
     if (r.converged()) {
       const Eigen::VectorXd fraction = saturationFractions(r);
       j["saturation_fraction"] = std::vector<double>(fraction.data(), fraction.data() + fraction.size());
@@ -216,6 +218,7 @@ int maxPayloadBody(const SolveArguments& a) {
               {"newton_iterations", result.newtonIterations},
               {"time_s", result.time_s}};
     j["method"] = methodName(s.method);
+    j["dynamics_kernel"] = dynamicsKernelName(*l.problem.model);
     if (final) {
       j.update(replayJson(replay));
       j["mesh_points"] = final->bvp.nodes();

@@ -101,6 +101,43 @@ bool CollocationSystem::separatedBoundaryConditions() {
   return true;
 }
 
+// The blocks of assemble() for interval i into blockLeft_ and blockRight_, expanded so that
+// the two products are the only matrix products:
+//   ∂Φ_i/∂y_i     = −I − h/6 J_i     − h/3 J_mid − h²/12 J_mid J_i
+//   ∂Φ_i/∂y_{i+1} =  I − h/6 J_{i+1} − h/3 J_mid + h²/12 J_mid J_{i+1}
+// Plain loops in one order for every size (d = D when D > 0, fixed at compile time so the
+// loops unroll; else d_): each product's terms are summed in ascending k.
+template <int D>
+void CollocationSystem::intervalBlocks(int i, double h) {
+  const int d = D > 0 ? D : d_;
+  const double* Ji = J_[static_cast<size_t>(i)].data();
+  const double* Jnext = J_[static_cast<size_t>(i) + 1].data();
+  const double* Jm = Jmid_[static_cast<size_t>(i)].data();
+  double* left = blockLeft_.data();
+  double* right = blockRight_.data();
+  const auto at = [d](int r, int c) { return static_cast<size_t>(c) * static_cast<size_t>(d) + static_cast<size_t>(r); };
+  for (int c = 0; c < d; ++c) {
+    for (int r = 0; r < d; ++r) {
+      left[at(r, c)] = 0.0;
+      right[at(r, c)] = 0.0;
+    }
+    for (int k = 0; k < d; ++k) {
+      const double bl = Ji[at(k, c)], br = Jnext[at(k, c)];
+      for (int r = 0; r < d; ++r) {
+        left[at(r, c)] += Jm[at(r, k)] * bl;
+        right[at(r, c)] += Jm[at(r, k)] * br;
+      }
+    }
+    for (int r = 0; r < d; ++r) {
+      const size_t e = at(r, c);
+      left[e] = left[e] * (-h * h / 12.0) - ((h / 6.0) * Ji[e] + (h / 3.0) * Jm[e]);
+      right[e] = right[e] * (h * h / 12.0) - ((h / 6.0) * Jnext[e] + (h / 3.0) * Jm[e]);
+    }
+    left[at(c, c)] -= 1.0;
+    right[at(c, c)] += 1.0;
+  }
+}
+
 bool CollocationSystem::factorBanded() {
   const int n = nodes();
   Eigen::MatrixXd& Ga = boundaryLeft_;
@@ -116,23 +153,18 @@ bool CollocationSystem::factorBanded() {
     }
   }
   staircase_.setBoundary(Ga, Gb);
-  // The blocks of assemble(), expanded so that the two products are the only matrix
-  // products (coefficient-wise: d is small, Eigen's blocked kernel costs more than it saves):
-  //   ∂Φ_i/∂y_i     = −I − h/6 J_i     − h/3 J_mid − h²/12 J_mid J_i
-  //   ∂Φ_i/∂y_{i+1} =  I − h/6 J_{i+1} − h/3 J_mid + h²/12 J_mid J_{i+1}
-  Eigen::MatrixXd& left = blockLeft_;
-  Eigen::MatrixXd& right = blockRight_;
   for (int i = 0; i + 1 < n; ++i) {
     const double h = t_(i + 1) - t_(i);
-    left.noalias() = Jmid_[i].lazyProduct(J_[i]);
-    left *= -h * h / 12.0;
-    left.noalias() -= (h / 6.0) * J_[i] + (h / 3.0) * Jmid_[i];
-    left.diagonal().array() -= 1.0;
-    right.noalias() = Jmid_[i].lazyProduct(J_[i + 1]);
-    right *= h * h / 12.0;
-    right.noalias() -= (h / 6.0) * J_[i + 1] + (h / 3.0) * Jmid_[i];
-    right.diagonal().array() += 1.0;
-    staircase_.setInterval(i, left, right);
+    switch (d_) {  // the usual arms' sizes (d = 4n, n = 1…6) fixed at compile time
+      case 4: intervalBlocks<4>(i, h); break;
+      case 8: intervalBlocks<8>(i, h); break;
+      case 12: intervalBlocks<12>(i, h); break;
+      case 16: intervalBlocks<16>(i, h); break;
+      case 20: intervalBlocks<20>(i, h); break;
+      case 24: intervalBlocks<24>(i, h); break;
+      default: intervalBlocks<0>(i, h); break;
+    }
+    staircase_.setInterval(i, blockLeft_.data(), blockRight_.data());
   }
   return staircase_.factor();  // false on a value that is not finite, too
 }

@@ -75,6 +75,8 @@ class CollocationSystem {
   std::vector<int> bcRowOrder_;
   StaircaseLu staircase_;
   Eigen::MatrixXd boundaryLeft_, boundaryRight_, blockLeft_, blockRight_;  // scratch
+  template <int D>
+  void intervalBlocks(int i, double h);  // interval i's two blocks into blockLeft_, blockRight_
 };
 
 }  // namespace payload::bvp

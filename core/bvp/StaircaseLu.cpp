@@ -25,15 +25,23 @@ void StaircaseLu::setBoundary(const Eigen::MatrixXd& Ga, const Eigen::MatrixXd& 
 }
 
 void StaircaseLu::setInterval(int k, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
+  setInterval(k, A.data(), B.data());
+}
+
+void StaircaseLu::setInterval(int k, const double* A, const double* B) {
   for (int c = 0; c < d_; ++c) {
     for (int r = 0; r < d_; ++r) {
-      panel(k, p_ + r, c) = A(r, c);
-      panel(k, p_ + r, d_ + c) = B(r, c);
+      panel(k, p_ + r, c) = A[static_cast<size_t>(c) * d_ + r];
+      panel(k, p_ + r, d_ + c) = B[static_cast<size_t>(c) * d_ + r];
     }
   }
 }
 
-bool StaircaseLu::eliminate(double* a, int m, int cols, int columns, int* pivots) {
+template <int M, int Cols, int Columns>
+bool StaircaseLu::eliminate(double* a, int mRuntime, int colsRuntime, int columnsRuntime, int* pivots) {
+  const int m = M > 0 ? M : mRuntime;
+  const int cols = M > 0 ? Cols : colsRuntime;
+  const int columns = M > 0 ? Columns : columnsRuntime;
   auto at = [&](int r, int c) -> double& { return a[static_cast<size_t>(c) * m + r]; };
   for (int j = 0; j < columns; ++j) {
     int pivot = j;
@@ -63,8 +71,40 @@ bool StaircaseLu::eliminate(double* a, int m, int cols, int columns, int* pivots
   return true;
 }
 
+// The sizes of the usual arms (d = 4n unknowns, p = 2n conditions at t_0, n = 1…6) as
+// compile-time constants: the loops then have fixed trip counts, which the compiler unrolls
+// (short runtime-length loops cost several times their flops). The same operations in the
+// same order as the runtime-size instance (D = 0), so the same numbers.
+#define PAYLOAD_STAIRCASE_SIZES(CALL) \
+  if (2 * p_ == d_) {                 \
+    switch (d_) {                     \
+      case 4: return CALL(4, 2);      \
+      case 8: return CALL(8, 4);      \
+      case 12: return CALL(12, 6);    \
+      case 16: return CALL(16, 8);    \
+      case 20: return CALL(20, 10);   \
+      case 24: return CALL(24, 12);   \
+      default: break;                 \
+    }                                 \
+  }                                   \
+  return CALL(0, 0)
+
 bool StaircaseLu::factor() {
-  const int d = d_, p = p_;
+#define PAYLOAD_FACTOR(D, P) factorSized<D, P>()
+  PAYLOAD_STAIRCASE_SIZES(PAYLOAD_FACTOR);
+#undef PAYLOAD_FACTOR
+}
+
+void StaircaseLu::solve(const double* b, double* x) const {
+#define PAYLOAD_SOLVE(D, P) solveSized<D, P>(b, x)
+  PAYLOAD_STAIRCASE_SIZES(PAYLOAD_SOLVE);
+#undef PAYLOAD_SOLVE
+}
+
+template <int D, int P>
+bool StaircaseLu::factorSized() {
+  const int d = D > 0 ? D : d_, p = D > 0 ? P : p_;
+  constexpr int M = D > 0 ? D + P : 0;
   for (double v : panels_) {
     if (!std::isfinite(v)) return false;
   }
@@ -78,7 +118,7 @@ bool StaircaseLu::factor() {
   }
   for (int k = 0; k < intervals_; ++k) {
     double* a = &panels_[static_cast<size_t>(k) * panelSize_];
-    if (!eliminate(a, m_, 2 * d, d, &pivots_[static_cast<size_t>(k) * d])) return false;
+    if (!eliminate<M, 2 * D, D>(a, m_, 2 * d, d, &pivots_[static_cast<size_t>(k) * d])) return false;
     // The p rows below the pivots now vanish on y_k; their y_{k+1} part is carried on.
     for (int c = 0; c < d; ++c) {
       for (int r = 0; r < p; ++r) {
@@ -93,11 +133,12 @@ bool StaircaseLu::factor() {
     }
   }
   if (intervals_ == 0) last_.topRows(p) = Ga_;
-  return eliminate(last_.data(), d, d, d, lastPivots_.data());
+  return eliminate<D, D, D>(last_.data(), d, d, d, lastPivots_.data());
 }
 
-void StaircaseLu::solve(const double* b, double* x) const {
-  const int d = d_, p = p_, m = m_;
+template <int D, int P>
+void StaircaseLu::solveSized(const double* b, double* x) const {
+  const int d = D > 0 ? D : d_, p = D > 0 ? P : p_, m = D > 0 ? D + P : m_;
   // Forward: the same interchanges and eliminations on b, panel by panel. z_k (the pivot
   // rows' right-hand side) is kept in x's slot for y_k until the back substitution.
   double w[256];  // m = p + d ≤ 2d = 256 for a 32-joint arm (d = 4n, InputLimits.hpp)
@@ -111,10 +152,12 @@ void StaircaseLu::solve(const double* b, double* x) const {
   for (int k = 0; k < intervals_; ++k) {
     for (int r = 0; r < d; ++r) work[p + r] = b[p + static_cast<size_t>(k) * d + r];
     const int* pivots = &pivots_[static_cast<size_t>(k) * d];
+    const double* a = &panels_[static_cast<size_t>(k) * (static_cast<size_t>(m) * 2 * d)];  // m × 2d
     for (int j = 0; j < d; ++j) {
       if (pivots[j] != j) std::swap(work[j], work[pivots[j]]);
       const double v = work[j];
-      for (int r = j + 1; r < m; ++r) work[r] -= panel(k, r, j) * v;
+      const double* lcol = a + static_cast<size_t>(j) * m;
+      for (int r = j + 1; r < m; ++r) work[r] -= lcol[r] * v;
     }
     for (int r = 0; r < d; ++r) x[static_cast<size_t>(k) * d + r] = work[r];
     for (int r = 0; r < p; ++r) work[r] = work[d + r];
@@ -136,11 +179,13 @@ void StaircaseLu::solve(const double* b, double* x) const {
   for (int k = intervals_ - 1; k >= 0; --k) {
     double* xk = x + static_cast<size_t>(k) * d;
     const double* xnext = xk + d;
+    const double* a = &panels_[static_cast<size_t>(k) * (static_cast<size_t>(m) * 2 * d)];
+    auto u = [&](int r, int c) { return a[static_cast<size_t>(c) * m + r]; };
     for (int r = d - 1; r >= 0; --r) {
       double s = xk[r];
-      for (int c = 0; c < d; ++c) s -= panel(k, r, d + c) * xnext[c];
-      for (int c = r + 1; c < d; ++c) s -= panel(k, r, c) * xk[c];
-      xk[r] = s / panel(k, r, r);
+      for (int c = 0; c < d; ++c) s -= u(r, d + c) * xnext[c];
+      for (int c = r + 1; c < d; ++c) s -= u(r, c) * xk[c];
+      xk[r] = s / u(r, r);
     }
   }
 }

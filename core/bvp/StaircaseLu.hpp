@@ -24,6 +24,7 @@ class StaircaseLu {
   // The blocks (before factor()): Ga is p×d, Gb is (d − p)×d, A and B are d×d.
   void setBoundary(const Eigen::MatrixXd& Ga, const Eigen::MatrixXd& Gb);
   void setInterval(int k, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B);
+  void setInterval(int k, const double* A, const double* B);  // column-major d×d each
   // False when a pivot is exactly zero (the matrix is singular) or a value is not finite.
   bool factor();
   // x = M⁻¹ b, b in the row order above (size d·(N + 1)); x ordered y_0, …, y_N.
@@ -36,8 +37,15 @@ class StaircaseLu {
   double panel(int k, int row, int col) const {
     return panels_[static_cast<size_t>(k) * panelSize_ + static_cast<size_t>(col) * m_ + row];
   }
-  // Eliminates `columns` columns of the column-major m×cols block at a with row pivoting.
+  // Eliminates `columns` columns of the column-major m×cols block at a with row pivoting;
+  // the sizes fixed at compile time when M > 0 (StaircaseLu.cpp), else taken at run time.
+  template <int M, int Cols, int Columns>
   static bool eliminate(double* a, int m, int cols, int columns, int* pivots);
+  // factor() and solve() for d = D, p = P fixed at compile time (D > 0), or any size (D = 0).
+  template <int D, int P>
+  bool factorSized();
+  template <int D, int P>
+  void solveSized(const double* b, double* x) const;
 
   int d_ = 0, p_ = 0, intervals_ = 0, m_ = 0;
   size_t panelSize_ = 0;

@@ -1,6 +1,7 @@
 # Rigid-body dynamics templated on the scalar (issue 3).
 target_sources(payload_core PRIVATE
   ChainConstants.cpp
+  PlanarChain.cpp
   Kinematics.cpp
   Rnea.cpp
   Crba.cpp

@@ -3,6 +3,7 @@
 // Template body of Crba.hpp; included by the .cpp files that instantiate it.
 
 #include "core/dynamics/Crba.hpp"
+#include "core/dynamics/Planar.hxx"
 #include "core/dynamics/SpatialOps.hpp"
 
 #include <stdexcept>
@@ -15,6 +16,10 @@ void crba(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX
   using V3 = Vector3<Scalar>;
   const int n = data.dof();
   if (q.size() != n) throw std::invalid_argument("crba: q must have one entry per joint");
+  if (data.planar) {
+    planar::crba(data, q, mp);
+    return;
+  }
   jointTransforms(data, q);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);

@@ -6,15 +6,19 @@
 // serves one model; build a new one if the model changes.
 
 #include "core/dynamics/ChainConstants.hpp"
+#include "core/dynamics/PlanarChain.hpp"
 
 #include <Eigen/Core>
 
 #include <limits>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
 namespace payload {
 
+template <class Scalar>
+using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
 template <class Scalar>
 using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
 template <class Scalar>
@@ -24,9 +28,35 @@ using VectorX = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
 template <class Scalar>
 using MatrixX = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
+// The planar kernel's quantities (Planar.hxx), body i's plane basis; scalars are components
+// along the common normal.
+template <class Scalar>
+struct PlanarState {
+  explicit PlanarState(std::size_t n)
+      : c(n), s(n), omega(n), alpha(n), moment(n), compositeMass(n), compositeJ(n), accel(n), force(n),
+        forceInParent(n), compositeH(n) {
+    if constexpr (std::is_same_v<Scalar, double>)
+      at.setConstant(static_cast<Eigen::Index>(n), std::numeric_limits<double>::quiet_NaN());
+  }
+  std::vector<Scalar> c, s;         // cos and sin of σ_i q_i
+  std::vector<Scalar> omega;        // rad/s
+  std::vector<Scalar> alpha;        // rad/s²
+  std::vector<Scalar> moment;       // N·m, transmitted to body i, about its origin
+  std::vector<Scalar> compositeMass;  // kg
+  std::vector<Scalar> compositeJ;     // kg·m², about origin i
+  std::vector<Vector2<Scalar>> accel;          // m/s², origin, gravity folded in
+  std::vector<Vector2<Scalar>> force;          // N, transmitted to body i
+  std::vector<Vector2<Scalar>> forceInParent;  // N, force[i] in the parent's basis (i > 0)
+  std::vector<Vector2<Scalar>> compositeH;     // kg·m
+  VectorX<Scalar> at;  // the q of c and s (double only, as DynamicsData::transformsAt)
+};
+
 template <class Scalar>
 struct DynamicsData {
-  explicit DynamicsData(const RobotModel& model) : chain(ChainConstants::fromModel(model)) {
+  explicit DynamicsData(const RobotModel& model)
+      : chain(ChainConstants::fromModel(model)),
+        planar(model.dynamicsKernel == DynamicsKernel::Auto ? PlanarChain::detect(model, chain) : std::nullopt),
+        plane(static_cast<std::size_t>(chain.dof())) {
     const auto n = static_cast<std::size_t>(chain.dof());
     Rrel.resize(n);
     prel.resize(n);
@@ -52,6 +82,11 @@ struct DynamicsData {
   int dof() const { return chain.dof(); }
 
   ChainConstants chain;  // fixed after construction: the cached joint transforms depend on it
+  // Set when every joint is revolute about parallel axes (and the model asks for the
+  // automatic kernel): rnea, crba and the adjoint sweeps then run the planar kernel, which
+  // fills `plane` and data.tau / data.D, not the spatial quantities below.
+  std::optional<PlanarChain> planar;
+  PlanarState<Scalar> plane;
 
   // Kinematics. Body i's frame in its parent's (body i−1, or the root link for i = 0).
   std::vector<Matrix3<Scalar>> Rrel;  // rotation parent ← body

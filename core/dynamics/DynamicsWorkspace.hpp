@@ -14,6 +14,10 @@
 
 namespace payload {
 
+// "planar" or "spatial": the kernel the dynamics of `model` run on (DynamicsData::planar,
+// RobotModel::dynamicsKernel). Throws ModelError for an inconsistent model.
+const char* dynamicsKernelName(const RobotModel& model);
+
 class DynamicsWorkspace {
  public:
   // Throws ModelError for an empty or inconsistent model, or more than 12 joints.

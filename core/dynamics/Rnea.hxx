@@ -3,6 +3,7 @@
 // Template body of Rnea.hpp; included by the .cpp files that instantiate it.
 
 #include "core/dynamics/Rnea.hpp"
+#include "core/dynamics/Planar.hxx"
 #include "core/dynamics/SpatialOps.hpp"
 
 #include <stdexcept>
@@ -17,6 +18,10 @@ void rnea(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX
   const int n = data.dof();
   if (q.size() != n || qd.size() != n || qdd.size() != n)
     throw std::invalid_argument("rnea: q, qd and qdd must have one entry per joint");
+  if (data.planar) {
+    planar::rnea(data, q, qd, qdd, mp, gravity);
+    return;
+  }
 
   // Forward pass: motion of each body origin, body frame. Gravity enters as an upward
   // acceleration of the root (m/s²).

@@ -30,7 +30,11 @@ struct RneaAdjointScratch {
         sqd(static_cast<std::size_t>(n)),
         wPrevCrossP(static_cast<std::size_t>(n)),
         aO(static_cast<std::size_t>(n)),
-        dRdq(static_cast<std::size_t>(n)) {}
+        dRdq(static_cast<std::size_t>(n)),
+        planarBody(static_cast<std::size_t>(n)),
+        planarForceBar(static_cast<std::size_t>(n)),
+        planarMomentBar(static_cast<std::size_t>(n)),
+        planarAngleBar(static_cast<std::size_t>(n)) {}
   std::vector<Vector3<Scalar>> forceBar, momentBar;  // adjoints of the transmitted F_i, N_i
   std::vector<Vector3<Scalar>> positionBar;          // of p_i (body origin in the parent)
   std::vector<Matrix3<Scalar>> rotationBar;          // of R_i (parent ← body)
@@ -41,6 +45,11 @@ struct RneaAdjointScratch {
   std::vector<BodyConstants> body;
   std::vector<Vector3<Scalar>> wCrossH, IoW, wR, sqd, wPrevCrossP, aO;
   std::vector<Matrix3<Scalar>> dRdq;
+  // The planar kernel's (Planar.hxx): bodies with the payload, adjoints of the transmitted
+  // force and moment, and of each joint's angle σ q.
+  std::vector<PlanarBody> planarBody;
+  std::vector<Vector2<Scalar>> planarForceBar;
+  std::vector<Scalar> planarMomentBar, planarAngleBar;
 };
 using RneaAdjointData = RneaAdjointScratch<double>;
 

@@ -9,7 +9,10 @@
 // and R̄ += ȳ xᵀ.
 
 #include "core/dynamics/RneaAdjoint.hpp"
+#include "core/dynamics/Planar.hxx"
 #include "core/dynamics/SpatialOps.hpp"
+
+#include <utility>
 
 namespace payload::adjoint {
 
@@ -48,6 +51,10 @@ template <class S>
 void prepare(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const VectorX<S>& qd, double mp,
              const Eigen::Vector3d& gravity) {
   using V3 = Vector3<S>;
+  if (data.planar) {
+    planar::prepare(data, adj, mp);
+    return;
+  }
   const int n = data.dof();
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -80,6 +87,10 @@ void prepare(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Vect
 template <class S, class Mu, class Grad>
 void sweep(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu, Grad&& grad) {
   using V3 = Vector3<S>;
+  if (data.planar) {
+    planar::sweep(data, adj, mu, std::forward<Grad>(grad));
+    return;
+  }
   const int n = data.dof();
   const auto& joints = data.chain.joints;
 

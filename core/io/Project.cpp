@@ -56,6 +56,7 @@ const json& defaults() {
         {"continuation", true},
         {"searchFailFast", true},
         {"threads", 1},
+        {"dynamics", "auto"},
         {"shootingSegments", 20}}},
   };
   return document;
@@ -286,6 +287,13 @@ Project fromDocument(const json& d, const std::string& baseDirectory, const std:
     solver.method = SolverMethod::Shooting;
   else
     fail(source, "solver.method", "must be \"collocation\" or \"shooting\", got \"" + method + "\"");
+  const std::string dynamics = text(s["dynamics"], "solver.dynamics", source);
+  if (dynamics == "auto")
+    solver.dynamics = DynamicsKernel::Auto;
+  else if (dynamics == "spatial")
+    solver.dynamics = DynamicsKernel::Spatial;
+  else
+    fail(source, "solver.dynamics", "must be \"auto\" or \"spatial\", got \"" + dynamics + "\"");
   const std::string costates = text(s["costates"], "solver.costates", source);
   if (costates == "paper")
     solver.costates = CostateFormulation::Paper;
@@ -433,6 +441,7 @@ std::string projectToJson(const Project& p) {
                  {"continuation", s.continuation},
                  {"searchFailFast", s.searchFailFast},
                  {"threads", s.threads},
+                 {"dynamics", s.dynamics == DynamicsKernel::Spatial ? "spatial" : "auto"},
                  {"shootingSegments", s.shootingSegments}};
   return d.dump(2) + "\n";
 }

@@ -5,6 +5,8 @@
 // (docs/project-format.md); an unknown key, a NaN/Inf, a wrong vector length, tf ≤ 0, a
 // non-symmetric or indefinite weight matrix is a ProjectError naming the key.
 
+#include "core/model/DynamicsKernel.hpp"
+
 #include <Eigen/Core>
 
 #include <map>
@@ -65,6 +67,7 @@ struct SolverSettings {
   double searchTimeCap = 600.0;   // s, for a whole payload search
   bool searchFailFast = true;     // a failed warm attempt of the search stops after one mesh
   int threads = 1;                // threads evaluating f in a collocation solve (same numbers)
+  DynamicsKernel dynamics = DynamicsKernel::Auto;  // solver.dynamics: "auto" or "spatial"
   bool continuation = true;       // loosened-limits continuation when a cold solve fails
   int shootingSegments = 20;      // multiple shooting (when available)
 };

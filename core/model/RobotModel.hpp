@@ -4,6 +4,8 @@
 // serial chain from the root link to the tip link, one moving body per actuated joint.
 // Scratch space for evaluations lives elsewhere (core/dynamics), never here.
 
+#include "core/model/DynamicsKernel.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -58,6 +60,7 @@ struct RobotModel {
   // Where the payload point mass sits: a point in the tip body's frame (m). Its mass is a
   // runtime parameter (mp), never part of the model.
   Eigen::Vector3d payloadOffset = Eigen::Vector3d::Zero();
+  DynamicsKernel dynamicsKernel = DynamicsKernel::Auto;
 
   int dof() const { return static_cast<int>(joints.size()); }
 };

@@ -72,6 +72,11 @@ OptimalControlProblem problemFromProject(const Project& project, std::shared_ptr
     }
     model = withRotors;
   }
+  if (project.solver.dynamics != model->dynamicsKernel) {  // solver.dynamics
+    auto withKernel = std::make_shared<RobotModel>(*model);
+    withKernel->dynamicsKernel = project.solver.dynamics;
+    model = withKernel;
+  }
   p.q0 = toSi(project.task.q0Degrees, *model);
   p.qf = toSi(project.task.qfDegrees, *model);
   p.qd0 = toSi(project.task.qd0Degrees, *model);

@@ -1,6 +1,7 @@
 // The maximum-payload search as the window runs it, and the CSV export, each against an
 // independent expectation (core's own search and solve, and payload-cli's output).
 #include "StudioTestSupport.hpp"
+#include "app/ProjectSession.hpp"
 
 #include "core/io/TrajectoryCsv.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
@@ -102,6 +103,14 @@ class StudioSearchTest : public QObject {
     app::MainWindow window;
     window.setLiveMaxPayload(false);
     window.show();
+    QVERIFY(test::waitForSolution(window));
+    // The paper's search ends in a few tens of ms, sooner than a cancel sent after its first
+    // accepted payload arrives: search in 5 g steps instead (over a thousand solves, about a
+    // second), so that the cancel lands mid-search.
+    app::ProjectSession slow = app::loadEmbeddedDefault();
+    slow.project.solver.step = 0.005;          // kg
+    slow.project.solver.payloadAccuracy = 0.001;  // kg
+    window.adoptSession(std::move(slow));
     QVERIFY(test::waitForSolution(window));
     QSignalSpy accepted(window.controller(), &widgets::SolverController::searchAccepted);
     QElapsedTimer clock;

@@ -6,6 +6,7 @@ payload_add_gtest(core_dynamics_tests core
   test_derivatives.cpp
   test_energy.cpp
   test_factorisation_reuse.cpp
+  test_planar_kernel.cpp
   test_rnea_adjoint.cpp
 )
 

@@ -40,6 +40,7 @@ TEST(Project, MinimalFileTakesTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(p.gravity.z(), -9.81);
   EXPECT_EQ(p.solver.costates, payload::CostateFormulation::Paper);
   EXPECT_EQ(p.solver.method, payload::SolverMethod::Collocation);
+  EXPECT_EQ(p.solver.dynamics, payload::DynamicsKernel::Auto);
   EXPECT_DOUBLE_EQ(p.solver.tol, 1e-3);
   EXPECT_DOUBLE_EQ(p.solver.epsilon, 1e-3);
   EXPECT_DOUBLE_EQ(p.solver.payloadAccuracy, 0.01);
@@ -88,6 +89,7 @@ TEST(Project, BadValuesAreErrorsNamingTheKey) {
   EXPECT_NE(loadError(kMinimal, {"task.qf=[1]"}).find("task.qf"), std::string::npos);
   EXPECT_NE(loadError(kMinimal, {"payload.mp=-2"}).find("payload.mp"), std::string::npos);
   EXPECT_NE(loadError(kMinimal, {"solver.costates=approximate"}).find("solver.costates"), std::string::npos);
+  EXPECT_NE(loadError(kMinimal, {"solver.dynamics=planar"}).find("solver.dynamics"), std::string::npos);
   EXPECT_NE(loadError(kMinimal, {"solver.nodeCap=10.5"}).find("solver.nodeCap"), std::string::npos);
   EXPECT_NE(loadError(kMinimal, {"motors.j1.stallTorque=-5"}).find("motors.j1.stallTorque"),
             std::string::npos);
@@ -125,13 +127,14 @@ TEST(Project, SavedJsonLoadsBackTheSame) {
   const Project a = loadProjectString(
       kMinimal, "/m",
       {"weights.W2=[0.05,0.5]", "weights.W1=[[2,1],[1,2]]", "payload.mp=3.5", "solver.costates=exact",
-       "task.tf=1.3", "motors.j2.stallTorque=50", "motors.j2.noLoadSpeed=3"},
+       "task.tf=1.3", "motors.j2.stallTorque=50", "motors.j2.noLoadSpeed=3", "solver.dynamics=\"spatial\""},
       "a.json");
   const Project b = loadProjectString(payload::projectToJson(a), "/m", {}, "b.json");
   EXPECT_EQ(b.urdfPath, a.urdfPath);
   EXPECT_DOUBLE_EQ(b.mp, 3.5);
   EXPECT_DOUBLE_EQ(b.task.tf, 1.3);
   EXPECT_EQ(b.solver.costates, payload::CostateFormulation::Exact);
+  EXPECT_EQ(b.solver.dynamics, payload::DynamicsKernel::Spatial);
   EXPECT_EQ(b.weights.W1.matrix(2, "W1"), a.weights.W1.matrix(2, "W1"));
   EXPECT_EQ(b.weights.W2.matrix(2, "W2"), a.weights.W2.matrix(2, "W2"));
   EXPECT_DOUBLE_EQ(b.motors.at("j2").noLoadSpeed, 3.0);
