@@ -105,37 +105,25 @@ bool CollocationSystem::separatedBoundaryConditions() {
 // the two products are the only matrix products:
 //   ∂Φ_i/∂y_i     = −I − h/6 J_i     − h/3 J_mid − h²/12 J_mid J_i
 //   ∂Φ_i/∂y_{i+1} =  I − h/6 J_{i+1} − h/3 J_mid + h²/12 J_mid J_{i+1}
-// Plain loops in one order for every size (d = D when D > 0, fixed at compile time so the
-// loops unroll; else d_): each product's terms are summed in ascending k.
 template <int D>
 void CollocationSystem::intervalBlocks(int i, double h) {
+  // D×D when the size is fixed (Eigen then unrolls and vectorises the products), else d_×d_.
+  constexpr int S = D > 0 ? D : Eigen::Dynamic;
+  using Block = Eigen::Matrix<double, S, S>;
   const int d = D > 0 ? D : d_;
-  const double* Ji = J_[static_cast<size_t>(i)].data();
-  const double* Jnext = J_[static_cast<size_t>(i) + 1].data();
-  const double* Jm = Jmid_[static_cast<size_t>(i)].data();
-  double* left = blockLeft_.data();
-  double* right = blockRight_.data();
-  const auto at = [d](int r, int c) { return static_cast<size_t>(c) * static_cast<size_t>(d) + static_cast<size_t>(r); };
-  for (int c = 0; c < d; ++c) {
-    for (int r = 0; r < d; ++r) {
-      left[at(r, c)] = 0.0;
-      right[at(r, c)] = 0.0;
-    }
-    for (int k = 0; k < d; ++k) {
-      const double bl = Ji[at(k, c)], br = Jnext[at(k, c)];
-      for (int r = 0; r < d; ++r) {
-        left[at(r, c)] += Jm[at(r, k)] * bl;
-        right[at(r, c)] += Jm[at(r, k)] * br;
-      }
-    }
-    for (int r = 0; r < d; ++r) {
-      const size_t e = at(r, c);
-      left[e] = left[e] * (-h * h / 12.0) - ((h / 6.0) * Ji[e] + (h / 3.0) * Jm[e]);
-      right[e] = right[e] * (h * h / 12.0) - ((h / 6.0) * Jnext[e] + (h / 3.0) * Jm[e]);
-    }
-    left[at(c, c)] -= 1.0;
-    right[at(c, c)] += 1.0;
-  }
+  const Eigen::Map<const Block> Ji(J_[static_cast<size_t>(i)].data(), d, d);
+  const Eigen::Map<const Block> Jnext(J_[static_cast<size_t>(i) + 1].data(), d, d);
+  const Eigen::Map<const Block> Jm(Jmid_[static_cast<size_t>(i)].data(), d, d);
+  Eigen::Map<Block> left(blockLeft_.data(), d, d);
+  Eigen::Map<Block> right(blockRight_.data(), d, d);
+  left.noalias() = Jm.lazyProduct(Ji);
+  left *= -h * h / 12.0;
+  left.noalias() -= (h / 6.0) * Ji + (h / 3.0) * Jm;
+  left.diagonal().array() -= 1.0;
+  right.noalias() = Jm.lazyProduct(Jnext);
+  right *= h * h / 12.0;
+  right.noalias() -= (h / 6.0) * Jnext + (h / 3.0) * Jm;
+  right.diagonal().array() += 1.0;
 }
 
 bool CollocationSystem::factorBanded() {

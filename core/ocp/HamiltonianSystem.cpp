@@ -19,7 +19,7 @@ bool isDiagonal(const Eigen::MatrixXd& W) {
 void weigh(const Eigen::MatrixXd& W, bool diagonal, const Eigen::VectorXd& x,
            Eigen::Ref<Eigen::VectorXd> out) {
   if (diagonal) {
-    out = W.diagonal().cwiseProduct(x);
+    for (Eigen::Index i = 0; i < x.size(); ++i) out(i) = W(i, i) * x(i);
   } else {
     out.noalias() = W * x;
   }
@@ -64,13 +64,15 @@ std::unique_ptr<bvp::BvpProblem> HamiltonianSystem::clone() const {
 void HamiltonianSystem::computeControl(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                        const Eigen::VectorXd& nu2) {
   // Eq. 24: U± = ±K1 − K2 X2.
-  Uplus_ = K1_ - K2_.cwiseProduct(qd);
-  Uminus_ = -K1_ - K2_.cwiseProduct(qd);
+  for (int i = 0; i < n_; ++i) {
+    Uplus_(i) = K1_(i) - K2_(i) * qd(i);
+    Uminus_(i) = -K1_(i) - K2_(i) * qd(i);
+  }
   // Eq. 21/23: the unconstrained minimiser −R⁻¹ Zᵀ λ2 (Z = D⁻¹ symmetric), clipped to the
   // bounds; Z λ2 by one solve with D's factor, which the costate terms then reuse.
   solveMassMatrix(*model_, *workspace_, q, problem_.mp, nu2, Zn_);
   weigh(RsInverse_, RsDiagonal_, Zn_, a_);
-  a_ *= -1.0;
+  for (int i = 0; i < n_; ++i) a_(i) = -a_(i);
   for (int i = 0; i < n_; ++i) {
     if (a_(i) > Uplus_(i)) {
       U_(i) = Uplus_(i);
@@ -87,10 +89,12 @@ void HamiltonianSystem::computeControl(const Eigen::VectorXd& q, const Eigen::Ve
 
 void HamiltonianSystem::evaluate(double, const Eigen::VectorXd& y, Eigen::VectorXd& f, Eigen::MatrixXd* J) {
   const int n = n_;
-  q_ = y.segment(0, n);
-  qd_ = y.segment(n, n);
-  nu1_ = y.segment(2 * n, n);
-  nu2_ = y.segment(3 * n, n);
+  for (int i = 0; i < n; ++i) {  // sized n at construction
+    q_(i) = y(i);
+    qd_(i) = y(n + i);
+    nu1_(i) = y(2 * n + i);
+    nu2_(i) = y(3 * n + i);
+  }
   computeControl(q_, qd_, nu2_);
   CostateTerms& c = *terms_;
   if (J) {
@@ -102,14 +106,17 @@ void HamiltonianSystem::evaluate(double, const Eigen::VectorXd& y, Eigen::Vector
 
   // Eq. 19: Ẋ1 = X2, Ẋ2 = N + Z U.
   f.resize(4 * n);
-  f.segment(0, n) = qd_;
-  f.segment(n, n) = c.qdd;
+  for (int i = 0; i < n; ++i) {
+    f(i) = qd_(i);
+    f(n + i) = c.qdd(i);
+  }
   // Eq. 20 (and 32): λ̇1 = −W1 X1 − (∂(N + Z U)/∂X1)ᵀ λ2,  λ̇2 = −W2 X2 − λ1 − (∂N/∂X2)ᵀ λ2.
   weigh(W1s_, W1diagonal_, q_, f.segment(2 * n, n));
-  f.segment(2 * n, n) += c.g.head(n);
   weigh(W2s_, W2diagonal_, qd_, f.segment(3 * n, n));
-  f.segment(3 * n, n) += nu1_ + c.g.tail(n);
-  f.segment(2 * n, 2 * n) *= -1.0;
+  for (int i = 0; i < n; ++i) {
+    f(2 * n + i) = -(f(2 * n + i) + c.g(i));
+    f(3 * n + i) = -(f(3 * n + i) + (nu1_(i) + c.g(n + i)));
+  }
   // Exact formulation: on a saturated component U_i = U±_i(X2), so −dH/dX2 gains
   // −(∂H/∂U_i)(∂U±_i/∂X2) = +K2_i (R U + Zᵀ λ2)_i.
   const bool exact = problem_.costates == CostateFormulation::Exact;
@@ -124,32 +131,56 @@ void HamiltonianSystem::evaluate(double, const Eigen::VectorXd& y, Eigen::Vector
 
   // dU/dy (n × 4n): on a bound only ∂U±_i/∂X2_i = −K2_i; between the bounds
   // d(−R⁻¹ Z λ2) = −R⁻¹ (∂(Zλ2)/∂q dq + Z dλ2). At a kink: the side the value falls on.
+  // Plain loops over the n-sized blocks (n is a handful: Eigen's dynamic-size products cost
+  // more in dispatch than in flops here); sums in ascending index, as Eigen's small products.
+  const Eigen::MatrixXd& Ri = RsInverse_;
   dU_.setZero();
   for (int i = 0; i < n; ++i) {
     if (saturated_(i) != 0) {
       dU_(i, n + i) = -K2_(i);
-    } else {
-      dU_.block(i, 0, 1, n).noalias() = -RsInverse_.row(i) * c.dZlambda_dq;
-      dU_.block(i, 3 * n, 1, n).noalias() = -RsInverse_.row(i) * c.Z;
+      continue;
+    }
+    for (int col = 0; col < n; ++col) {
+      double sq = 0.0, sl = 0.0;
+      for (int k = 0; k < n; ++k) {
+        sq += Ri(i, k) * c.dZlambda_dq(k, col);
+        sl += Ri(i, k) * c.Z(k, col);
+      }
+      dU_(i, col) = -sq;
+      dU_(i, 3 * n + col) = -sl;
     }
   }
   Eigen::MatrixXd& jac = *J;
   jac.setZero(4 * n, 4 * n);
-  jac.block(0, n, n, n).setIdentity();
-  // Ẋ2 = q̈(q, q̇, U(y)).
-  jac.block(n, 0, n, n) = c.dqdd_dq;
-  jac.block(n, n, n, n) = c.dqdd_dqd;
-  jac.block(n, 0, n, 4 * n).noalias() += c.Z * dU_;
-  // λ̇1 = −W1 q − g_q(q, q̇, U, λ2), ∂g_q/∂U = (∂(Zλ2)/∂q)ᵀ, ∂g_q/∂λ2 = (∂q̈/∂q)ᵀ.
-  jac.block(2 * n, 0, n, n) = -W1s_ - c.dg_dX.block(0, 0, n, n);
-  jac.block(2 * n, n, n, n) = -c.dg_dX.block(0, n, n, n);
-  jac.block(2 * n, 3 * n, n, n) = -c.dqdd_dq.transpose();
-  jac.block(2 * n, 0, n, 4 * n).noalias() -= c.dZlambda_dq.transpose() * dU_;
-  // λ̇2 = −W2 q̇ − λ1 − g_q̇(q, q̇, λ2); g_q̇ does not depend on U.
-  jac.block(3 * n, 0, n, n) = -c.dg_dX.block(n, 0, n, n);
-  jac.block(3 * n, n, n, n) = -W2s_ - c.dg_dX.block(n, n, n, n);
-  jac.block(3 * n, 2 * n, n, n) = -Eigen::MatrixXd::Identity(n, n);
-  jac.block(3 * n, 3 * n, n, n) = -c.dqdd_dqd.transpose();
+  for (int i = 0; i < n; ++i) jac(i, n + i) = 1.0;  // Ẋ1 = X2
+  for (int r = 0; r < n; ++r) {
+    for (int col = 0; col < n; ++col) {
+      // Ẋ2 = q̈(q, q̇, U(y)).
+      jac(n + r, col) = c.dqdd_dq(r, col);
+      jac(n + r, n + col) = c.dqdd_dqd(r, col);
+      // λ̇1 = −W1 q − g_q(q, q̇, U, λ2), ∂g_q/∂U = (∂(Zλ2)/∂q)ᵀ, ∂g_q/∂λ2 = (∂q̈/∂q)ᵀ.
+      jac(2 * n + r, col) = -W1s_(r, col) - c.dg_dX(r, col);
+      jac(2 * n + r, n + col) = -c.dg_dX(r, n + col);
+      jac(2 * n + r, 3 * n + col) = -c.dqdd_dq(col, r);
+      // λ̇2 = −W2 q̇ − λ1 − g_q̇(q, q̇, λ2); g_q̇ does not depend on U.
+      jac(3 * n + r, col) = -c.dg_dX(n + r, col);
+      jac(3 * n + r, n + col) = -W2s_(r, col) - c.dg_dX(n + r, n + col);
+      jac(3 * n + r, 3 * n + col) = -c.dqdd_dqd(col, r);
+    }
+    jac(3 * n + r, 2 * n + r) = -1.0;
+  }
+  // The control's share: rows of Ẋ2 += Z dU/dy, rows of λ̇1 −= (∂(Zλ2)/∂q)ᵀ dU/dy.
+  for (int col = 0; col < 4 * n; ++col) {
+    for (int r = 0; r < n; ++r) {
+      double sz = 0.0, sd = 0.0;
+      for (int k = 0; k < n; ++k) {
+        sz += c.Z(r, k) * dU_(k, col);
+        sd += c.dZlambda_dq(k, r) * dU_(k, col);
+      }
+      jac(n + r, col) += sz;
+      jac(2 * n + r, col) -= sd;
+    }
+  }
   if (exact) {
     // d/dy of K2_i (R U + Z λ2)_i on saturated rows.
     dHdU_dy_.noalias() = Rs_ * dU_;
