@@ -14,10 +14,13 @@ namespace {
 
 using Impl = DynamicsWorkspace::Impl;
 
-void requireSize(const Eigen::VectorXd& v, int n, const char* what, const char* name) {
-  if (v.size() != n)
-    throw std::invalid_argument(std::string(what) + ": " + name + " has " + std::to_string(v.size()) +
-                                " entries, the model has " + std::to_string(n) + " joints");
+[[noreturn, gnu::noinline, gnu::cold]] void throwSize(Eigen::Index size, int n, const char* what, const char* name) {
+  throw std::invalid_argument(std::string(what) + ": " + name + " has " + std::to_string(size) +
+                              " entries, the model has " + std::to_string(n) + " joints");
+}
+
+inline void requireSize(const Eigen::VectorXd& v, int n, const char* what, const char* name) {
+  if (v.size() != n) throwSize(v.size(), n, what, name);
 }
 
 template <class M>
@@ -51,7 +54,7 @@ void computeBias(const RobotModel& model, Impl& w, const Eigen::VectorXd& q, con
 // q̈ = D⁻¹ (U − C − G) (Eq. 5–6), after factorMassMatrix and computeBias.
 void solveAcceleration(Impl& w, const Eigen::VectorXd& U, Eigen::VectorXd& qdd) {
   ensureSize(qdd, w.n);
-  qdd = U - w.bias;
+  for (int i = 0; i < w.n; ++i) qdd(i) = U(i) - w.bias(i);
   w.llt.solveInPlace(qdd);
 }
 

@@ -141,10 +141,10 @@ void crba(DynamicsData<S>& data, const VectorX<S>& q, double mp) {
   }
 }
 
-// The bodies with the payload, for the sweeps after one rnea pass.
+// The payload the sweeps after one rnea pass use (they form the bodies as they go: a few flops).
 template <class S>
-void prepare(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, double mp) {
-  for (int i = 0; i < data.dof(); ++i) adj.planarBody[static_cast<std::size_t>(i)] = data.planar->body(i, mp);
+void prepare(const DynamicsData<S>& /*data*/, RneaAdjointScratch<S>& adj, double mp) {
+  adj.planarMp = mp;
 }
 
 // The reverse sweep of rnea for one μ (RneaAdjoint.hxx's sweep in the plane): grad(i) =
@@ -186,7 +186,7 @@ void sweep(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu
   for (int i = n - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
     const PlanarJoint& j = pc.joints[k];
-    const PlanarBody& b = adj.planarBody[k];
+    const PlanarBody b = pc.body(i, adj.planarMp);
     const V2<S>& Fbar = adj.planarForceBar[k];
     const S& Nbar = adj.planarMomentBar[k];
     const S& w = st.omega[k];

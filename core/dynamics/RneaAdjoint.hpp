@@ -31,7 +31,6 @@ struct RneaAdjointScratch {
         wPrevCrossP(static_cast<std::size_t>(n)),
         aO(static_cast<std::size_t>(n)),
         dRdq(static_cast<std::size_t>(n)),
-        planarBody(static_cast<std::size_t>(n)),
         planarForceBar(static_cast<std::size_t>(n)),
         planarMomentBar(static_cast<std::size_t>(n)),
         planarAngleBar(static_cast<std::size_t>(n)) {}
@@ -45,9 +44,9 @@ struct RneaAdjointScratch {
   std::vector<BodyConstants> body;
   std::vector<Vector3<Scalar>> wCrossH, IoW, wR, sqd, wPrevCrossP, aO;
   std::vector<Matrix3<Scalar>> dRdq;
-  // The planar kernel's (Planar.hxx): bodies with the payload, adjoints of the transmitted
-  // force and moment, and of each joint's angle σ q.
-  std::vector<PlanarBody> planarBody;
+  // The planar kernel's (Planar.hxx): the payload (kg) of the last prepare, adjoints of the
+  // transmitted force and moment, and of each joint's angle σ q.
+  double planarMp = 0.0;
   std::vector<Vector2<Scalar>> planarForceBar;
   std::vector<Scalar> planarMomentBar, planarAngleBar;
 };

@@ -55,8 +55,9 @@ struct DynamicsWorkspace::Impl {
     Eigen::VectorXd q, qd;
     double mp = std::nan("");
     bool matches(const RobotModel& m, const Eigen::VectorXd& q_, const Eigen::VectorXd* qd_, double mp_) const {
-      return model == &m && gravity == m.gravity && mp == mp_ && q.size() == q_.size() && q == q_ &&
-             (!qd_ || (qd.size() == qd_->size() && qd == *qd_));
+      if (model != &m || !(mp == mp_) || q.size() != q_.size() || !equal(q, q_)) return false;
+      if (qd_ && (qd.size() != qd_->size() || !equal(qd, *qd_))) return false;
+      return gravity.x() == m.gravity.x() && gravity.y() == m.gravity.y() && gravity.z() == m.gravity.z();
     }
     void set(const RobotModel& m, const Eigen::VectorXd& q_, const Eigen::VectorXd* qd_, double mp_) {
       model = &m;
@@ -64,6 +65,12 @@ struct DynamicsWorkspace::Impl {
       q = q_;  // sized n at construction: no allocation
       if (qd_) qd = *qd_;
       mp = mp_;
+    }
+    // a == b entry by entry (sizes equal), as Eigen's ==, by a plain loop.
+    static bool equal(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+      for (Eigen::Index i = 0; i < a.size(); ++i)
+        if (!(a(i) == b(i))) return false;
+      return true;
     }
   };
   Key massKey, biasKey;

@@ -16,12 +16,12 @@ bool isDiagonal(const Eigen::MatrixXd& W) {
 
 // out = W x, by the diagonal alone when W is diagonal (the usual penalty), without a
 // temporary.
-void weigh(const Eigen::MatrixXd& W, bool diagonal, const Eigen::VectorXd& x,
-           Eigen::Ref<Eigen::VectorXd> out) {
+inline void weigh(const Eigen::MatrixXd& W, bool diagonal, const Eigen::VectorXd& x, double* out) {
+  const Eigen::Index n = x.size();
   if (diagonal) {
-    for (Eigen::Index i = 0; i < x.size(); ++i) out(i) = W(i, i) * x(i);
+    for (Eigen::Index i = 0; i < n; ++i) out[i] = W(i, i) * x(i);
   } else {
-    out.noalias() = W * x;
+    Eigen::Map<Eigen::VectorXd>(out, n).noalias() = W * x;
   }
 }
 
@@ -71,7 +71,7 @@ void HamiltonianSystem::computeControl(const Eigen::VectorXd& q, const Eigen::Ve
   // Eq. 21/23: the unconstrained minimiser −R⁻¹ Zᵀ λ2 (Z = D⁻¹ symmetric), clipped to the
   // bounds; Z λ2 by one solve with D's factor, which the costate terms then reuse.
   solveMassMatrix(*model_, *workspace_, q, problem_.mp, nu2, Zn_);
-  weigh(RsInverse_, RsDiagonal_, Zn_, a_);
+  weigh(RsInverse_, RsDiagonal_, Zn_, a_.data());
   for (int i = 0; i < n_; ++i) a_(i) = -a_(i);
   for (int i = 0; i < n_; ++i) {
     if (a_(i) > Uplus_(i)) {
@@ -111,8 +111,8 @@ void HamiltonianSystem::evaluate(double, const Eigen::VectorXd& y, Eigen::Vector
     f(n + i) = c.qdd(i);
   }
   // Eq. 20 (and 32): λ̇1 = −W1 X1 − (∂(N + Z U)/∂X1)ᵀ λ2,  λ̇2 = −W2 X2 − λ1 − (∂N/∂X2)ᵀ λ2.
-  weigh(W1s_, W1diagonal_, q_, f.segment(2 * n, n));
-  weigh(W2s_, W2diagonal_, qd_, f.segment(3 * n, n));
+  weigh(W1s_, W1diagonal_, q_, f.data() + 2 * n);
+  weigh(W2s_, W2diagonal_, qd_, f.data() + 3 * n);
   for (int i = 0; i < n; ++i) {
     f(2 * n + i) = -(f(2 * n + i) + c.g(i));
     f(3 * n + i) = -(f(3 * n + i) + (nu1_(i) + c.g(n + i)));
