@@ -17,8 +17,21 @@
 
 namespace payload {
 
+// An in-plane vector of the planar kernel (Planar.hxx): a plain pair, not an Eigen vector,
+// whose packet stores may alias any memory and make the compiler reload every pointer of the
+// recursion after each store (about a third more instructions in planar RNEA).
 template <class Scalar>
-using Vector2 = Eigen::Matrix<Scalar, 2, 1>;
+struct Vector2 {
+  Vector2() = default;
+  Vector2(const Scalar& x, const Scalar& y) : x_(x), y_(y) {}
+  Scalar& x() { return x_; }
+  Scalar& y() { return y_; }
+  const Scalar& x() const { return x_; }
+  const Scalar& y() const { return y_; }
+
+ private:
+  Scalar x_{}, y_{};
+};
 template <class Scalar>
 using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
 template <class Scalar>

@@ -85,7 +85,7 @@ void rnea(DynamicsData<S>& data, const VectorX<S>& q, const VectorX<S>& qd, cons
       const V2<S>& F = st.force[k];
       const V2<S> f(c * F.x() - s * F.y(), s * F.x() + c * F.y());  // N, parent basis
       st.forceInParent[k] = f;
-      st.force[k - 1] = st.force[k - 1] + f;
+      st.force[k - 1] = V2<S>(st.force[k - 1].x() + f.x(), st.force[k - 1].y() + f.y());
       st.moment[k - 1] = st.moment[k - 1] + st.moment[k] + (j.p.x() * f.y() - j.p.y() * f.x());
     }
   }
