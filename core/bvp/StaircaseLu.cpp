@@ -37,38 +37,83 @@ void StaircaseLu::setInterval(int k, const double* A, const double* B) {
   }
 }
 
-template <int M, int Cols, int Columns>
-bool StaircaseLu::eliminate(double* a, int mRuntime, int colsRuntime, int columnsRuntime, int* pivots) {
-  const int m = M > 0 ? M : mRuntime;
-  const int cols = M > 0 ? Cols : colsRuntime;
-  const int columns = M > 0 ? Columns : columnsRuntime;
+namespace {
+
+// Column j of the elimination: pivot search in rows j..m−1, the row interchange over
+// columns j..cols−1, the multipliers, and the update of columns j+1..cols−1 (a column whose
+// row-j entry is 0 is left as it is). Rows j+1..m−1 of a column are `below` entries: with
+// Below > 0 (fixed sizes, ColumnStep) an Eigen fixed-size segment, which Eigen vectorises,
+// else a plain loop; the same operations either way.
+template <int Below>
+inline bool columnStep(double* a, int m, int cols, int j, int* pivots) {
   auto at = [&](int r, int c) -> double& { return a[static_cast<size_t>(c) * m + r]; };
-  for (int j = 0; j < columns; ++j) {
-    int pivot = j;
-    double largest = std::abs(at(j, j));
-    for (int r = j + 1; r < m; ++r) {
-      const double v = std::abs(at(r, j));
-      if (v > largest) {
-        largest = v;
-        pivot = r;
-      }
+  int pivot = j;
+  double largest = std::abs(at(j, j));
+  for (int r = j + 1; r < m; ++r) {
+    const double v = std::abs(at(r, j));
+    if (v > largest) {
+      largest = v;
+      pivot = r;
     }
-    if (!(largest > 0.0) || !std::isfinite(largest)) return false;
-    pivots[j] = pivot;
-    if (pivot != j) {
-      for (int c = j; c < cols; ++c) std::swap(at(j, c), at(pivot, c));
-    }
-    const double inverse = 1.0 / at(j, j);
-    double* lcol = &at(0, j);
-    for (int r = j + 1; r < m; ++r) lcol[r] *= inverse;
-    for (int c = j + 1; c < cols; ++c) {
-      double* col = &at(0, c);
-      const double x = col[j];
-      if (x == 0.0) continue;
+  }
+  if (!(largest > 0.0) || !std::isfinite(largest)) return false;
+  pivots[j] = pivot;
+  if (pivot != j) {
+    for (int c = j; c < cols; ++c) std::swap(at(j, c), at(pivot, c));
+  }
+  const double inverse = 1.0 / at(j, j);
+  double* lcol = &at(0, j);
+  for (int r = j + 1; r < m; ++r) lcol[r] *= inverse;
+  for (int c = j + 1; c < cols; ++c) {
+    double* col = &at(0, c);
+    const double x = col[j];
+    if (x == 0.0) continue;
+    if constexpr (Below > 0) {
+      using Segment = Eigen::Matrix<double, Below, 1>;
+      Eigen::Map<Segment>(col + j + 1) -= Eigen::Map<const Segment>(lcol + j + 1) * x;
+    } else {
       for (int r = j + 1; r < m; ++r) col[r] -= lcol[r] * x;
     }
   }
   return true;
+}
+
+// Step j of the forward elimination on the right-hand side `work` (m rows) with the
+// multipliers in column j of the factored m-row panel a; Below as in columnStep.
+template <int Below>
+inline void forwardStep(const double* a, int m, const int* pivots, double* work, int j) {
+  if (pivots[j] != j) std::swap(work[j], work[pivots[j]]);
+  const double v = work[j];
+  const double* lcol = a + static_cast<size_t>(j) * m;
+  if constexpr (Below > 0) {
+    using Segment = Eigen::Matrix<double, Below, 1>;
+    Eigen::Map<Segment>(work + j + 1) -= Eigen::Map<const Segment>(lcol + j + 1) * v;
+  } else {
+    for (int r = j + 1; r < m; ++r) work[r] -= lcol[r] * v;
+  }
+}
+
+template <int M, int... J>
+void forwardFixed(const double* a, const int* pivots, double* work, std::integer_sequence<int, J...>) {
+  (forwardStep<M - J - 1>(a, M, pivots, work, J), ...);
+}
+
+template <int M, int Cols, int... J>
+bool eliminateFixed(double* a, int* pivots, std::integer_sequence<int, J...>) {
+  return (columnStep<(M - J - 1 > 0 ? M - J - 1 : 0)>(a, M, Cols, J, pivots) && ...);
+}
+
+}  // namespace
+
+template <int M, int Cols, int Columns>
+bool StaircaseLu::eliminate(double* a, int mRuntime, int colsRuntime, int columnsRuntime, int* pivots) {
+  if constexpr (M > 0) {
+    return eliminateFixed<M, Cols>(a, pivots, std::make_integer_sequence<int, Columns>{});
+  } else {
+    for (int j = 0; j < columnsRuntime; ++j)
+      if (!columnStep<0>(a, mRuntime, colsRuntime, j, pivots)) return false;
+    return true;
+  }
 }
 
 // The sizes of the usual arms (d = 4n unknowns, p = 2n conditions at t_0, n = 1…6) as
@@ -153,11 +198,10 @@ void StaircaseLu::solveSized(const double* b, double* x) const {
     for (int r = 0; r < d; ++r) work[p + r] = b[p + static_cast<size_t>(k) * d + r];
     const int* pivots = &pivots_[static_cast<size_t>(k) * d];
     const double* a = &panels_[static_cast<size_t>(k) * (static_cast<size_t>(m) * 2 * d)];  // m × 2d
-    for (int j = 0; j < d; ++j) {
-      if (pivots[j] != j) std::swap(work[j], work[pivots[j]]);
-      const double v = work[j];
-      const double* lcol = a + static_cast<size_t>(j) * m;
-      for (int r = j + 1; r < m; ++r) work[r] -= lcol[r] * v;
+    if constexpr (D > 0) {
+      forwardFixed<D + P>(a, pivots, work, std::make_integer_sequence<int, D>{});
+    } else {
+      for (int j = 0; j < d; ++j) forwardStep<0>(a, m, pivots, work, j);
     }
     for (int r = 0; r < d; ++r) x[static_cast<size_t>(k) * d + r] = work[r];
     for (int r = 0; r < p; ++r) work[r] = work[d + r];

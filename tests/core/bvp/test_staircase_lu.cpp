@@ -89,6 +89,8 @@ TEST(StaircaseLu, SolvesLikeDenseLuForSeveralShapes) {
 TEST(StaircaseLu, PivotsWhenTheDiagonalIsSmall) {
   std::mt19937 rng(11);
   for (int p : {0, 3, 6}) expectSolvesLikeDenseLu(randomStaircase(6, p, 7, rng, 0.0), rng);
+  // The compile-time sizes (d = 4n, p = 2n: StaircaseLu.cpp) with interchanges too.
+  for (int d : {4, 8, 12, 24}) expectSolvesLikeDenseLu(randomStaircase(d, d / 2, 7, rng, 0.0), rng);
   // A zero on every panel diagonal position: without row interchanges the first pivot is 0.
   Staircase s = randomStaircase(4, 2, 5, rng);
   s.Ga(0, 0) = 0.0;
