@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <type_traits>
+#include <utility>
 
 namespace payload::planar {
 
@@ -38,12 +39,13 @@ inline void jointAngles(DynamicsData<S>& data, const VectorX<S>& q) {
 }
 
 // τ = RNEA(q, q̇, q̈) for the planar chain; the same recursion as Rnea.hxx in the plane.
-template <class S>
-void rnea(DynamicsData<S>& data, const VectorX<S>& q, const VectorX<S>& qd, const VectorX<S>& qdd, double mp,
-          const Eigen::Vector3d& gravity) {
+// N > 0: the number of joints fixed at compile time (the loops unroll); N = 0: any.
+template <int N, class S>
+void rneaSized(DynamicsData<S>& data, const VectorX<S>& q, const VectorX<S>& qd, const VectorX<S>& qdd, double mp,
+               const Eigen::Vector3d& gravity) {
   const PlanarChain& pc = *data.planar;
   PlanarState<S>& st = data.plane;
-  const int n = data.dof();
+  const int n = N > 0 ? N : data.dof();
   jointAngles(data, q);
   const Eigen::Vector2d g = pc.toPlane(gravity);  // m/s²
   // Forward pass. Gravity enters as an upward acceleration of the root.
@@ -93,11 +95,11 @@ void rnea(DynamicsData<S>& data, const VectorX<S>& q, const VectorX<S>& qd, cons
 
 // D(q) by composite bodies (Crba.hxx in the plane): composite i has mass M, first moment H
 // and moment of inertia J about origin i.
-template <class S>
-void crba(DynamicsData<S>& data, const VectorX<S>& q, double mp) {
+template <int N, class S>
+void crbaSized(DynamicsData<S>& data, const VectorX<S>& q, double mp) {
   const PlanarChain& pc = *data.planar;
   PlanarState<S>& st = data.plane;
-  const int n = data.dof();
+  const int n = N > 0 ? N : data.dof();
   jointAngles(data, q);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -150,11 +152,11 @@ void prepare(const DynamicsData<S>& /*data*/, RneaAdjointScratch<S>& adj, double
 // The reverse sweep of rnea for one μ (RneaAdjoint.hxx's sweep in the plane): grad(i) =
 // ∂ψ/∂q_i, grad(n + i) = ∂ψ/∂q̇_i of ψ = μᵀτ at fixed q̈, after rnea and prepare.
 // x̄ = ∂ψ/∂x; θ̄_i collects joint i's angle: ∂(Rot v)/∂θ = perp(Rot v), ∂(Rotᵀ v)/∂θ = −perp(Rotᵀ v).
-template <class S, class Mu, class Grad>
-void sweep(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu, Grad&& grad) {
+template <int N, class S, class Mu, class Grad>
+void sweepSized(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu, Grad&& grad) {
   const PlanarChain& pc = *data.planar;
   const PlanarState<S>& st = data.plane;
-  const int n = data.dof();
+  const int n = N > 0 ? N : data.dof();
   // 1. The backward pass reversed (root to tip): τ_i = σ N_i; f_i = Rot F_i enters F_{i−1}
   //    and, through p_i × f_i, N_{i−1}; N_i enters N_{i−1}.
   for (int i = 0; i < n; ++i) {
@@ -205,6 +207,35 @@ void sweep(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu
     const S wPrev = i > 0 ? st.omega[k - 1] : S(0.0);
     abarNext = aObar;
     wbarNext = wbar - 2.0 * (wPrev * (aObar.x() * j.p.x() + aObar.y() * j.p.y()));
+  }
+}
+
+// The entry points: two and three joints (the usual planar arms) at compile-time sizes.
+template <class S>
+void rnea(DynamicsData<S>& data, const VectorX<S>& q, const VectorX<S>& qd, const VectorX<S>& qdd, double mp,
+          const Eigen::Vector3d& gravity) {
+  switch (data.dof()) {
+    case 2: return rneaSized<2>(data, q, qd, qdd, mp, gravity);
+    case 3: return rneaSized<3>(data, q, qd, qdd, mp, gravity);
+    default: return rneaSized<0>(data, q, qd, qdd, mp, gravity);
+  }
+}
+
+template <class S>
+void crba(DynamicsData<S>& data, const VectorX<S>& q, double mp) {
+  switch (data.dof()) {
+    case 2: return crbaSized<2>(data, q, mp);
+    case 3: return crbaSized<3>(data, q, mp);
+    default: return crbaSized<0>(data, q, mp);
+  }
+}
+
+template <class S, class Mu, class Grad>
+void sweep(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu, Grad&& grad) {
+  switch (data.dof()) {
+    case 2: return sweepSized<2>(data, adj, mu, std::forward<Grad>(grad));
+    case 3: return sweepSized<3>(data, adj, mu, std::forward<Grad>(grad));
+    default: return sweepSized<0>(data, adj, mu, std::forward<Grad>(grad));
   }
 }
 
