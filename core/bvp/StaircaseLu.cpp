@@ -119,7 +119,8 @@ bool StaircaseLu::eliminate(double* a, int mRuntime, int colsRuntime, int column
 // The sizes of the usual arms (d = 4n unknowns, p = 2n conditions at t_0, n = 1…6) as
 // compile-time constants: the loops then have fixed trip counts, which the compiler unrolls
 // (short runtime-length loops cost several times their flops). The same operations in the
-// same order as the runtime-size instance (D = 0), so the same numbers.
+// same order as the runtime-size instance (D = 0): the same numbers in the default build (an
+// instruction set with fused multiply-adds, PAYLOAD_ARCH, may contract them differently).
 #define PAYLOAD_STAIRCASE_SIZES(CALL) \
   if (2 * p_ == d_) {                 \
     switch (d_) {                     \

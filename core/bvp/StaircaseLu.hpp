@@ -9,7 +9,8 @@
 // row pivoting inside the panel; the p rows left over carry on to the next one. These are
 // the pivots banded LU with partial pivoting would choose (the candidates for a column are
 // exactly the rows of its panel), but the zeros outside the blocks are never touched:
-// O(N (p + d) d²) flops. Plain loops, no allocation after the first factorisation of a size.
+// O(N (p + d) d²) flops. Plain loops (Eigen fixed-size segments at the usual sizes,
+// StaircaseLu.cpp), no allocation after the first factorisation of a size.
 
 #include <Eigen/Core>
 

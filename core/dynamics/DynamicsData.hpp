@@ -61,14 +61,14 @@ struct PlanarState {
   std::vector<Vector2<Scalar>> force;          // N, transmitted to body i
   std::vector<Vector2<Scalar>> forceInParent;  // N, force[i] in the parent's basis (i > 0)
   std::vector<Vector2<Scalar>> compositeH;     // kg·m
-  VectorX<Scalar> at;  // the q of c and s (double only, as DynamicsData::transformsAt)
+  VectorX<Scalar> at;  // rad, the q of c and s (double only, as DynamicsData::transformsAt)
 };
 
 template <class Scalar>
 struct DynamicsData {
   explicit DynamicsData(const RobotModel& model)
       : chain(ChainConstants::fromModel(model)),
-        planar(model.dynamicsKernel == DynamicsKernel::Auto ? PlanarChain::detect(model, chain) : std::nullopt),
+        planar(PlanarChain::forModel(model, chain)),
         plane(static_cast<std::size_t>(chain.dof())) {
     const auto n = static_cast<std::size_t>(chain.dof());
     Rrel.resize(n);
@@ -111,7 +111,8 @@ struct DynamicsData {
   Vector3<Scalar> payloadPosition;      // m, world frame
   // The joint positions Rrel and prel were last computed at (rad or m; double data only, see
   // spatial::jointTransforms): the algorithms called one after another at one state (CRBA,
-  // RNEA, the adjoint sweeps) share one evaluation of the sines and cosines.
+  // RNEA, the adjoint sweeps) share one evaluation of the sines and cosines. (The planar
+  // kernel keeps its own: plane.c, plane.s at plane.at.)
   VectorX<Scalar> transformsAt;
 
   // RNEA, body frame i, about the body origin.

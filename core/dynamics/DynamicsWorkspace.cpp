@@ -14,8 +14,7 @@ DynamicsData<double>& DynamicsWorkspace::data() { return impl_->data; }
 const DynamicsData<double>& DynamicsWorkspace::data() const { return impl_->data; }
 
 const char* dynamicsKernelName(const RobotModel& model) {
-  if (model.dynamicsKernel == DynamicsKernel::Spatial) return "spatial";
-  return PlanarChain::detect(model, ChainConstants::fromModel(model)) ? "planar" : "spatial";
+  return PlanarChain::forModel(model, ChainConstants::fromModel(model)) ? "planar" : "spatial";
 }
 
 }  // namespace payload

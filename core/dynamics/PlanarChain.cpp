@@ -20,6 +20,11 @@ Eigen::Matrix<double, 3, 2> planeBasis(const Eigen::Vector3d& N) {
 
 }  // namespace
 
+std::optional<PlanarChain> PlanarChain::forModel(const RobotModel& model, const ChainConstants& chain) {
+  if (model.dynamicsKernel == DynamicsKernel::Spatial) return std::nullopt;
+  return detect(model, chain);
+}
+
 std::optional<PlanarChain> PlanarChain::detect(const RobotModel& model, const ChainConstants& chain) {
   const int n = chain.dof();
   if (n == 0 || static_cast<int>(model.joints.size()) != n) return std::nullopt;
@@ -39,6 +44,7 @@ std::optional<PlanarChain> PlanarChain::detect(const RobotModel& model, const Ch
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const Eigen::Matrix3d P = model.joints[k].placement.linear();
+    if (!(P.determinant() > 0.0)) return std::nullopt;  // a reflection would turn the plane over
     const Eigen::Vector3d& axis = chain.joints[k].axis;  // unit
     const Eigen::Vector3d nBody = P.transpose() * nParent;
     if (axis.cross(nBody).norm() > kParallelTolerance) return std::nullopt;

@@ -43,11 +43,15 @@ struct PlanarChain {
 
   int dof() const { return static_cast<int>(joints.size()); }
 
-  // The planar form of `chain` when every joint of `model` is revolute and its axis is
-  // parallel to the first one's (both after the placements, to 1e-12), else nothing.
+  // The planar form of `chain` when every joint of `model` is revolute, its placement a
+  // rotation (det > 0) and its axis parallel to the first one's (both after the
+  // placements, to 1e-12), else nothing.
   static std::optional<PlanarChain> detect(const RobotModel& model, const ChainConstants& chain);
+  // What the dynamics of `model` run on: detect() unless model.dynamicsKernel is Spatial.
+  static std::optional<PlanarChain> forModel(const RobotModel& model, const ChainConstants& chain);
 
-  // Body i with the payload point mass mp (kg) added to the tip: m + mp, h + mp r, Izz + mp|r|².
+  // Body i with the payload point mass mp (kg) added to the tip: m + mp, h + mp r, Izz + mp|r|²,
+  // r the payload's in-plane offset (its component along n adds nothing about n).
   PlanarBody body(int i, double mp) const {
     PlanarBody b = bodies[static_cast<std::size_t>(i)];
     if (i == dof() - 1 && mp != 0.0) {

@@ -46,7 +46,8 @@ inline S frobenius(const Matrix3<S>& A, const Matrix3<S>& B) {
 }
 
 // The per-body quantities every sweep needs, after rnea at (q, q̇, q̈) filled `data` (whose
-// joint transforms, sin q and cos q included, are at q).
+// joint transforms, sin q and cos q included, are at q; for a planar chain only the payload,
+// Planar.hxx).
 template <class S>
 void prepare(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const VectorX<S>& qd, double mp,
              const Eigen::Vector3d& gravity) {

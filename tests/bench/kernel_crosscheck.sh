@@ -32,7 +32,8 @@ for entry in "${tasks[@]}"; do
   sets=()
   for kv in ${entry#*|}; do sets+=(--set "$kv"); done
   for kernel in auto spatial; do
-    out="$("$build/bin/payload-cli" maxpayload "$project" "${sets[@]}" --set solver.dynamics="$kernel" --json 2>/dev/null || true)"
+    # || true: a failed search (exit 1) still prints its JSON; a crash prints none ("no JSON").
+    out="$("$build/bin/payload-cli" maxpayload "$project" ${sets[@]+"${sets[@]}"} --set solver.dynamics="$kernel" --json 2>/dev/null || true)"
     /usr/bin/python3 - "$(basename "$project") ${entry#*|}" "$out" <<'PY'
 import json, sys
 name, text = sys.argv[1], sys.argv[2]

@@ -65,7 +65,8 @@ class StudioSearchTest : public QObject {
     QVERIFY2(std::abs(onScreen - 5.53) <= 0.03, qPrintable(text));  // the paper's case (README: 5.53125 kg)
     QVERIFY(!text.contains(QStringLiteral("stale")));
 
-    // Each accepted payload appeared as an overlay on the torque plot while it was found.
+    // Each accepted payload appeared as an overlay on the torque plot while the search ran
+    // (redrawn at most every 50 ms; the last redraw when it ended).
     QVERIFY(accepted.count() >= 5);
     int overlays = 0;
     for (QwtPlotCurve* c : window.torquePlot()->curves())

@@ -64,11 +64,14 @@ TEST(FactorisationReuse, InterleavedStatesMatchAFreshWorkspace) {
 // (DynamicsData::transformsAt): each algorithm at a new q, in any order, must give what a
 // fresh workspace gives, prismatic joints included (their transform moves the origin).
 TEST(FactorisationReuse, JointTransformsFollowEveryNewQ) {
-  const RobotModel model = testmodels::makeRandomSpatialModel(5, 11, true);
+  // A spatial chain with prismatic joints, and the two-link arm (the planar kernel, whose
+  // joint angles have a cache of their own).
+  for (const RobotModel& model : {testmodels::makeRandomSpatialModel(5, 11, true), testmodels::makeTwoLinkModel()}) {
+  SCOPED_TRACE(model.name);
   const int n = model.dof();
   const Eigen::VectorXd qa = Eigen::VectorXd::LinSpaced(n, -0.7, 0.9);
   Eigen::VectorXd qb = qa;
-  qb(1) += 1e-9;  // a prismatic joint (every third from the second), by a hair
+  qb(1) += 1e-9;  // a prismatic joint of the spatial chain (every third from the second), by a hair
   Eigen::VectorXd qc = qa;
   qc(n - 1) = 2.0;
   const Eigen::VectorXd qd = Eigen::VectorXd::LinSpaced(n, 0.4, -0.3);
@@ -88,6 +91,7 @@ TEST(FactorisationReuse, JointTransformsFollowEveryNewQ) {
     massMatrix(model, ws, *q, 1.5, D);
     EXPECT_EQ(D, Dfresh);
     EXPECT_EQ(tau, tauFresh);
+  }
   }
 }
 

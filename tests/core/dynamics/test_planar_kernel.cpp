@@ -42,6 +42,7 @@ RobotModel makeRandomPlanarModel(int n, unsigned seed, const std::vector<int>& f
     j.type = i % 2 == 0 ? JointType::Continuous : JointType::Revolute;
     nPrev = nBody;
   }
+  for (int i = 0; i < n; ++i) m.joints[static_cast<std::size_t>(i)].armature = 0.01 * (i % 3);  // kg·m², some 0
   m.gravity = Eigen::Vector3d(0.7, -1.9, -9.5);  // m/s², not in the plane
   return m;
 }
@@ -77,6 +78,11 @@ TEST(PlanarKernel, ChosenExactlyForParallelRevoluteAxes) {
   RobotModel tilted = makeRandomPlanarModel(4, 14, {});
   tilted.joints[2].axis = (tilted.joints[2].axis + 1e-6 * tilted.joints[2].axis.unitOrthogonal()).normalized();
   EXPECT_STREQ(dynamicsKernelName(tilted), "spatial");
+  // A mirrored placement (det = −1) keeps the axes parallel but turns the plane over: spatial.
+  RobotModel mirrored = makeRandomPlanarModel(3, 15, {});
+  mirrored.joints[1].placement.linear() *= -1.0;
+  mirrored.joints[1].axis = -mirrored.joints[1].axis;
+  EXPECT_STREQ(dynamicsKernelName(mirrored), "spatial");
   // A prismatic joint, even perpendicular to the normal, takes the spatial kernel.
   RobotModel prismatic = testmodels::makeTwoLinkModel();
   prismatic.joints[1].type = JointType::Prismatic;
