@@ -176,6 +176,16 @@ std::string text(const json& value, const std::string& key, const std::string& s
   return value.get<std::string>();
 }
 
+// A key that takes one of two names: the value of the name given, or an error naming both.
+template <class E>
+E oneOf(const json& value, const std::string& key, const std::string& source, const char* first, E firstValue,
+        const char* second, E secondValue) {
+  const std::string given = text(value, key, source);
+  if (given == first) return firstValue;
+  if (given == second) return secondValue;
+  fail(source, key, std::string("must be \"") + first + "\" or \"" + second + "\", got \"" + given + "\"");
+}
+
 WeightSpec weight(const json& value, const std::string& key, const std::string& source) {
   WeightSpec spec;
   if (value.is_number()) {
@@ -280,27 +290,12 @@ Project fromDocument(const json& d, const std::string& baseDirectory, const std:
 
   const json& s = d["solver"];
   SolverSettings& solver = p.solver;
-  const std::string method = text(s["method"], "solver.method", source);
-  if (method == "collocation")
-    solver.method = SolverMethod::Collocation;
-  else if (method == "shooting")
-    solver.method = SolverMethod::Shooting;
-  else
-    fail(source, "solver.method", "must be \"collocation\" or \"shooting\", got \"" + method + "\"");
-  const std::string dynamics = text(s["dynamics"], "solver.dynamics", source);
-  if (dynamics == "auto")
-    solver.dynamics = DynamicsKernel::Auto;
-  else if (dynamics == "spatial")
-    solver.dynamics = DynamicsKernel::Spatial;
-  else
-    fail(source, "solver.dynamics", "must be \"auto\" or \"spatial\", got \"" + dynamics + "\"");
-  const std::string costates = text(s["costates"], "solver.costates", source);
-  if (costates == "paper")
-    solver.costates = CostateFormulation::Paper;
-  else if (costates == "exact")
-    solver.costates = CostateFormulation::Exact;
-  else
-    fail(source, "solver.costates", "must be \"paper\" or \"exact\", got \"" + costates + "\"");
+  solver.method = oneOf(s["method"], "solver.method", source, "collocation", SolverMethod::Collocation, "shooting",
+                        SolverMethod::Shooting);
+  solver.dynamics =
+      oneOf(s["dynamics"], "solver.dynamics", source, "auto", DynamicsKernel::Auto, "spatial", DynamicsKernel::Spatial);
+  solver.costates = oneOf(s["costates"], "solver.costates", source, "paper", CostateFormulation::Paper, "exact",
+                          CostateFormulation::Exact);
   solver.tol = positive(s["tol"], "solver.tol", source);
   solver.absTol = positive(s["absTol"], "solver.absTol", source);
   solver.epsilon = positive(s["epsilon"], "solver.epsilon", source);
