@@ -46,14 +46,13 @@ using MatrixX = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 template <class Scalar>
 struct PlanarState {
   explicit PlanarState(std::size_t n)
-      : c(n), s(n), omega(n), alpha(n), moment(n), compositeMass(n), compositeJ(n), accel(n), force(n),
+      : c(n), s(n), omega(n), moment(n), compositeMass(n), compositeJ(n), accel(n), force(n),
         forceInParent(n), compositeH(n) {
     if constexpr (std::is_same_v<Scalar, double>)
       at.setConstant(static_cast<Eigen::Index>(n), std::numeric_limits<double>::quiet_NaN());
   }
   std::vector<Scalar> c, s;         // cos and sin of σ_i q_i
-  std::vector<Scalar> omega;        // rad/s
-  std::vector<Scalar> alpha;        // rad/s²
+  std::vector<Scalar> omega;        // rad/s (α is not kept: the sweep does not need it, Planar.hxx)
   std::vector<Scalar> moment;       // N·m, transmitted to body i, about its origin
   std::vector<Scalar> compositeMass;  // kg
   std::vector<Scalar> compositeJ;     // kg·m², about origin i

@@ -64,7 +64,6 @@ void rneaSized(DynamicsData<S>& data, const VectorX<S>& q, const VectorX<S>& qd,
     const S w = wPrev + qd(i) * j.sigma;
     const S al = alPrev + qdd(i) * j.sigma;
     st.omega[k] = w;
-    st.alpha[k] = al;
     st.accel[k] = a;
     // Newton–Euler about the origin: F = m a + α perp(h) − ω² h, N = Izz α + h × a.
     const PlanarBody b = pc.body(i, mp);
