@@ -42,15 +42,15 @@ SolverController::SolverController(QObject* parent)
   // before it saw the flag are dropped here (a fast search queues hundreds, and drawing
   // them would hold the cancel's finished signal back).
   connect(searchWorker_, &SolverWorker::progress, this, [this](const SolveProgress& p) {
-    if (p.id == searchId_ && p.id != cancelledSearchId_) emit progress(p);
+    if (shownSearch(p.id)) emit progress(p);
   });
   connect(searchWorker_, &SolverWorker::searchAccepted, this,
           [this](quint64 id, SearchKind k, ResultPtr r, TrajectoryPtr t) {
-            if (id == searchId_ && id != cancelledSearchId_) emit searchAccepted(id, k, r, t);
+            if (shownSearch(id)) emit searchAccepted(id, k, r, t);
           });
   connect(searchWorker_, &SolverWorker::searchTried, this,
           [this](quint64 id, SearchKind k, double mp, bool ok) {
-            if (id == searchId_ && id != cancelledSearchId_) emit searchTried(id, k, mp, ok);
+            if (shownSearch(id)) emit searchTried(id, k, mp, ok);
           });
   connect(searchWorker_, &SolverWorker::searchFinished, this,
           [this](quint64 id, SearchKind k, SearchResultPtr r) {

@@ -71,6 +71,8 @@ class SolverController : public QObject {
   quint64 shownSolveId_ = 0;  // newest result forwarded; older ones are dropped
   quint64 searchId_ = 0;
   quint64 cancelledSearchId_ = 0;  // the search cancelSearch() stopped: its queued results are dropped
+  // A result of search `id` is shown: it is the latest search and not a cancelled one.
+  bool shownSearch(quint64 id) const { return id == searchId_ && id != cancelledSearchId_; }
   bool searchRunning_ = false;
   SearchKind searchKind_ = SearchKind::Live;
 };
