@@ -156,7 +156,8 @@ json searchEndJson(const PayloadSearchResult& r, const direct::LimitResult* limi
             {"failed_above", number(r.failedAbove)},
             {"direct_infeasible_at", number(r.directInfeasibleAt)},
             {"seeded_retries", r.seededRetries},
-            {"seeded_accepted", r.seededAccepted}};
+            {"seeded_accepted", r.seededAccepted},
+            {"thorough_pass", r.thoroughPass}};
   if (limit) {
     j["mp_limit"] = limit->intervals > 0 ? json(limit->mpLimit) : json(nullptr);
     j["limit_status"] = limit->status;

@@ -140,6 +140,7 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
   auto stopped = [&] { return cancel && cancel->load(); };
 
   auto acceptable = [&](const OcpResult& r) { return r.converged() && r.terminalError <= options.epsilon; };
+  bool failFast = options.failFast;  // off in the thorough pass (below)
   auto attempt = [&](double mp, const OcpResult* warm) {
     OptimalControlProblem p = problem;
     p.mp = mp;
@@ -151,7 +152,7 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
     // search's time; the price: an occasional feasible payload refused, docs/performance.md).
     if (warm) {
       solve.coldAfterWarm = false;
-      if (options.failFast) solve.maxFailedMeshes = 1;
+      if (failFast) solve.maxFailedMeshes = 1;
     }
     OcpResult r = solveOcp(p, solve, warm);
     ++out.solves;
@@ -227,6 +228,9 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
 
   double step = options.step;
   out.status = "found";
+  // The payload loop of the paper's Fig. 1: step up from mp while the attempts succeed,
+  // halve the step on a failure, stop when it falls below e.
+  auto walk = [&] {
   while (step >= options.accuracy) {
     if (stopped()) {
       out.status = "cancelled";
@@ -266,14 +270,27 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
       step *= 0.5;  // the "jump interval" loop k
     }
   }
+  };
+  walk();
   out.found = true;
   out.mpMax = mp;
+  classifyEnd(out, options.accuracy);
+  // A fail-fast search that shows no end is walked once more from its mp_max with every
+  // attempt given a second, refined mesh: a payload refused on one mesh only is not an end
+  // of the branch (solver.searchFailFast, docs/solvers.md).
+  if (out.searchEnd == "unresolved" && failFast && out.status == "found") {
+    failFast = false;
+    step = options.step;
+    walk();
+    out.mpMax = mp;
+    out.thoroughPass = true;
+    classifyEnd(out, options.accuracy);
+  }
   out.saturationFraction = saturationFractions(*out.runs.back());
   char text[200];
   std::snprintf(text, sizeof text, "maximum payload %.4g kg (accuracy %.3g kg) after %d solves", mp,
                 options.accuracy, out.solves);
   out.message = out.status == "found" ? text : out.status + ": stopped early; " + text;
-  classifyEnd(out, options.accuracy);
   out.time_s = elapsed(start);
   return out;
 }

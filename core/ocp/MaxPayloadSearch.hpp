@@ -39,7 +39,9 @@ struct PayloadSearchOptions {
   double accuracy = 0.01;  // e, kg
   double epsilon = 1e-3;   // ε of Eq. 26
   double timeCap = 600.0;  // s, whole search
-  bool failFast = true;    // a warm attempt gets one mesh (solver.searchFailFast)
+  // A warm attempt gets one mesh (solver.searchFailFast); when the search then ends
+  // "unresolved", it is walked again from mp_max with two meshes per attempt.
+  bool failFast = true;
   int maxSolves = 500;
   OcpSolveOptions solve;  // per payload (its cancel flag and progress are used too)
   // Called with each accepted payload's solution as it is found.
@@ -73,6 +75,9 @@ struct PayloadSearchResult {
   double directInfeasibleAt = NAN;  // kg, smallest payload where the direct seed found no motion
   int seededRetries = 0;            // failed warm attempts for which a direct seed was sought
   int seededAccepted = 0;           // of which accepted
+  // The fail-fast search showed no end, so it was walked again from its mp_max with a second
+  // mesh for every attempt (PayloadSearchOptions::failFast).
+  bool thoroughPass = false;
   std::vector<double> accepted;                        // kg, in order
   std::vector<std::shared_ptr<const OcpResult>> runs;  // the accepted solutions, same order
   Eigen::VectorXd saturationFraction;                  // of the final trajectory, per motor

@@ -53,6 +53,26 @@ TEST(MaxPayloadSearch, FailFastGivesAFailedAttemptOneMesh) {
   EXPECT_DOUBLE_EQ(fast.mpMax, thorough.mpMax);
 }
 
+// The paper's formulation at tf = 1.4 s: the fail-fast search stops at 7.06 kg without
+// showing an end (no fold, no limit). It is walked again with a second mesh for every
+// attempt and then ends at a fold, where an independent solve_bvp search of the same
+// formulation with a 20,000-node cap ends too (7.203 kg, tests/bench/scipy_maxpayload.py
+// --tf 1.4 --max-nodes 20000; docs/reproduction.md).
+TEST(MaxPayloadSearch, AFailFastSearchWithoutAnEndIsWalkedAgainWithTwoMeshes) {
+  const LoadedProblem loaded = loadProblemFile(kPaperCase, {"task.tf=1.4"});
+  ASSERT_TRUE(loaded.project.solver.searchFailFast);
+  const PayloadSearchResult r = findMaxPayload(loaded.problem, payloadSearchOptionsFrom(loaded.project.solver));
+  ASSERT_TRUE(r.found) << r.message;
+  EXPECT_TRUE(r.thoroughPass);
+  EXPECT_EQ(r.searchEnd, "fold") << r.searchEndEvidence;
+  EXPECT_NEAR(r.mpMax, 7.203, 0.03);
+  // A search that shows its end on the first walk is not walked again (Table 2's case).
+  const LoadedProblem paper = loadProblemFile(kPaperCase);
+  const PayloadSearchResult table2 = findMaxPayload(paper.problem, payloadSearchOptionsFrom(paper.project.solver));
+  EXPECT_EQ(table2.searchEnd, "fold");
+  EXPECT_FALSE(table2.thoroughPass);
+}
+
 TEST(MaxPayloadSearch, FailFastIsAProjectSetting) {
   EXPECT_TRUE(loadProjectFile(kPaperCase).solver.searchFailFast);
   const Project off = loadProjectFile(kPaperCase, {"solver.searchFailFast=false"});
