@@ -1,10 +1,14 @@
 // Responsiveness of payload-studio while a slider is dragged (not a pass/fail test):
-// drags the W2[1,1] slider back and forth for 5 s on the paper's case, as a mouse would
-// (one move every 16 ms, slider held down), and reports
+// drags the W2[1,1] slider back and forth for 5 s on the paper's case (or on PROJECT), as a
+// mouse would (one move every 16 ms, slider held down), and reports
 //   - the worst event-loop stall: lateness of a 5 ms QTimer (goal ≤ 50 ms);
-//   - distinct solutions drawn per second (goal ≥ 10).
-// Run: QT_QPA_PLATFORM=offscreen build/bin/bench_gui_responsiveness [seconds]
+//   - distinct solutions drawn per second (goal ≥ 10);
+//   - the time from the slider's release to the live maximum payload on screen (goal ≤ 1 s),
+//     waiting up to 300 s for it.
+// Run: QT_QPA_PLATFORM=offscreen build/bin/bench_gui_responsiveness [seconds] [PROJECT]
 #include "app/MainWindow.hpp"
+#include "core/ocp/MaxPayloadSearch.hpp"
+#include "widgets/SolverTypes.hpp"
 #include "widgets/ParameterPanel.hpp"
 #include "widgets/TorquePlot.hpp"
 #include "widgets/ValueControls.hpp"
@@ -16,6 +20,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 int main(int argc, char** argv) {
@@ -23,13 +28,19 @@ int main(int argc, char** argv) {
   QCoreApplication::setOrganizationName(QStringLiteral("payload-studio-bench"));
   const double seconds = argc > 1 ? std::atof(argv[1]) : 5.0;
 
+  const QString project = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QString();
+
   payload::app::MainWindow window;
   window.setLiveMaxPayload(true);  // as a user has it: the live maximum payload runs too
   window.show();
+  if (!project.isEmpty() && !window.openProject(project)) {
+    std::fprintf(stderr, "cannot open %s\n", argv[2]);
+    return 1;
+  }
   {
     QSignalSpy first(&window, &payload::app::MainWindow::solutionShown);
-    if (!first.wait(20000)) {
-      std::fprintf(stderr, "no first solution within 20 s\n");
+    if (!first.wait(120000)) {
+      std::fprintf(stderr, "no first solution within 120 s\n");
       return 1;
     }
   }
@@ -70,21 +81,40 @@ int main(int argc, char** argv) {
     if (position >= 300 || position <= 0) direction = -direction;
     slider->setValue(position);
   });
+  // The live maximum payload of the last slider position: the first live search to finish
+  // after the release (the ones started during the drag are cancelled or superseded).
+  qint64 released = -1, liveShown = -1;
+  double liveMpMax = NAN;
+  QObject::connect(&window, &payload::app::MainWindow::searchFinished, &window,
+                   [&](payload::widgets::SearchKind kind, const payload::widgets::SearchResultPtr& r) {
+                     if (kind != payload::widgets::SearchKind::Live || released < 0 || liveShown >= 0) return;
+                     liveShown = clock.elapsed();
+                     if (r && r->found) liveMpMax = r->mpMax;
+                     QCoreApplication::quit();
+                   });
   const qint64 start = clock.elapsed();
+  double elapsed = 0.0;
   drag.start();
   QTimer::singleShot(static_cast<int>(seconds * 1000), &application, [&] {
     drag.stop();
     slider->setSliderDown(false);
-    QCoreApplication::quit();
+    elapsed = (clock.elapsed() - start) / 1000.0;
+    released = clock.elapsed();
+    QTimer::singleShot(300000, &application, [] { QCoreApplication::quit(); });
   });
   QApplication::exec();
-  const double elapsed = (clock.elapsed() - start) / 1000.0;
-  std::printf("drag of the W2[1,1] slider for %.1f s (paper's two-link case, live mp_max on)\n", elapsed);
+  std::printf("drag of the W2[1,1] slider for %.1f s (%s, live mp_max on)\n", elapsed,
+              project.isEmpty() ? "paper's two-link case" : argv[2]);
   std::printf("worst event-loop stall (5 ms QTimer lateness): %lld ms (goal <= 50 ms)\n",
               static_cast<long long>(worstLateness));
   std::printf("solutions drawn: %d, distinct: %d, %.1f distinct per second (goal >= 10)\n", shown, distinct,
               distinct / elapsed);
   std::printf("torque plot replots: %d (%.1f per second, batched to <= ~33)\n",
               window.torquePlot()->replotCount(), window.torquePlot()->replotCount() / elapsed);
+  if (liveShown >= 0)
+    std::printf("live mp_max %.4g kg on screen %.2f s after the release (goal <= 1 s)\n", liveMpMax,
+                (liveShown - released) / 1000.0);
+  else
+    std::printf("live mp_max not on screen within 300 s of the release\n");
   return 0;
 }
