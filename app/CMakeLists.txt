@@ -1,5 +1,5 @@
 # payload-cli (headless) and payload-studio (GUI). Thin: wiring only.
-add_executable(payload-cli cli_main.cpp cli/CliProject.cpp cli/Commands.cpp cli/SolveCommands.cpp cli/ModelCommand.cpp cli/LimitCommand.cpp cli/SweepCommand.cpp cli/MapCommand.cpp cli/LimitViolationsJson.cpp)
+add_executable(payload-cli cli_main.cpp cli/CliProject.cpp cli/Commands.cpp cli/SolveCommands.cpp cli/ModelCommand.cpp cli/LimitCommand.cpp cli/SweepCommand.cpp cli/MapCommand.cpp cli/MergeCommand.cpp cli/Shard.cpp cli/LimitViolationsJson.cpp)
 target_link_libraries(payload-cli PRIVATE payload_core payload_warnings)
 
 if(PAYLOAD_BUILD_GUI)

@@ -2,6 +2,7 @@
 
 #include "app/cli/LimitCommand.hpp"
 #include "app/cli/MapCommand.hpp"
+#include "app/cli/MergeCommand.hpp"
 #include "app/cli/ModelCommand.hpp"
 #include "app/cli/SolveCommands.hpp"
 #include "app/cli/SweepCommand.hpp"
@@ -16,6 +17,7 @@ const std::vector<Command>& commands() {
       {"limit", "the arm's true maximum payload by direct transcription (IPOPT)", runLimitCommand},
       {"sweep", "mp_max over a list of values of any project key, in parallel", runSweepCommand},
       {"map", "mp_max over a grid of goal (or start) positions of the payload point", runMapCommand},
+      {"merge", "join the outputs of map or sweep --shard K/N into the whole study's", runMergeCommand},
       {"model", "print an arm's chain, masses, limits and motor data", runModelCommand},
   };
   return all;

@@ -1,6 +1,7 @@
 #include "app/cli/MapCommand.hpp"
 
 #include "app/cli/CliProject.hpp"
+#include "app/cli/Shard.hpp"
 #include "core/direct/DirectLimit.hpp"
 #include "core/io/AtomicFile.hpp"
 #include "core/io/InputLimits.hpp"
@@ -48,6 +49,8 @@ struct MapArguments {
   std::string csv;
   std::string resume;
   bool json = false;
+  Shard shard;           // --shard K/N: only the cells i with i mod N = K
+  bool noTimes = false;  // --no-times: no wall times in the output (time_s empty / null)
 };
 
 // A finite number, the whole of `text`; UsageError naming the flag otherwise.
@@ -143,6 +146,10 @@ MapArguments parse(const Arguments& args) {
       out.resume = value("--resume");
     else if (a == "--json")
       out.json = true;
+    else if (a == "--shard")
+      out.shard = parseShard(value("--shard"));
+    else if (a == "--no-times")
+      out.noTimes = true;
     else if (a == "-h" || a == "--help") {
       std::printf(
           "Usage: payload-cli map PROJECT [--set KEY=VALUE]... --grid NXxNZ\n"
@@ -151,6 +158,7 @@ MapArguments parse(const Arguments& args) {
           "                       [--vary goal|start] [--branch elbow-up|elbow-down|nearest]\n"
           "                       [--limit] [--intervals N] [--threads N] [--csv FILE] [--json] [--resume "
           "FILE]\n"
+          "                       [--shard K/N] [--no-times]\n"
           "  mp_max (the paper's search) over a plane grid of payload-point positions of the goal (or the\n"
           "  start), the other endpoint fixed; the configuration of a cell by inverse kinematics, cells out\n"
           "  of reach marked unreachable. Every cell is solved from its own cold start: the numbers do not\n"
@@ -158,6 +166,8 @@ MapArguments parse(const Arguments& args) {
           "  --csv FILE      the map, written atomically at the end; FILE.partial gets each cell as it ends\n"
           "  --resume FILE   take the cells of an earlier run's CSV (FILE or FILE.partial), solve the rest\n"
           "  --limit         also the direct limit mp_limit per cell (slow; see payload-cli limit)\n"
+          "  --shard K/N     only the cells i with i mod N = K, with what payload-cli merge needs\n"
+          "  --no-times      leave the wall times out (time_s empty or null), for byte-wise comparisons\n"
           "  Ctrl-C stops after the cells in progress; the cells done are kept in --csv for --resume.\n");
       throw UsageError("");
     } else if (!a.empty() && a[0] == '-')
@@ -323,6 +333,14 @@ int body(const MapArguments& a) {
   for (const auto& c : cells) unreachable += c.reachable ? 0 : 1;
   std::fprintf(stderr, "%zu cells (%zu×%zu), %zu unreachable\n", total, static_cast<size_t>(grid.nx),
                static_cast<size_t>(grid.nz), unreachable);
+  // This run's cells: all, or shard K/N's (index mod N = K).
+  size_t owned = 0;
+  for (size_t i = 0; i < total; ++i) owned += a.shard.owns(static_cast<long long>(i)) ? 1 : 0;
+  if (a.shard.active) std::fprintf(stderr, "shard %s: %zu of the %zu cells\n", a.shard.text().c_str(), owned, total);
+  // Per-run fields out: a cell's time_s (column 10) empty.
+  auto withoutTimes = [&](std::vector<std::string>& f) {
+    if (a.noTimes && f.size() > 10) f[10].clear();
+  };
 
   // Every known cell's CSV fields (resumed or computed now); empty: not known.
   std::vector<std::vector<std::string>> fields(total);
@@ -336,13 +354,23 @@ int body(const MapArguments& a) {
     } catch (const std::runtime_error& error) {
       throw UsageError(a.resume + ": " + error.what());
     }
+    for (auto it = known.begin(); it != known.end();) {  // another shard's cells are not this run's
+      if (a.shard.owns(it->first))
+        ++it;
+      else
+        it = known.erase(it);
+    }
     for (auto& [index, f] : known) {
+      withoutTimes(f);
       fields[static_cast<size_t>(index)] = std::move(f);
       run.skip[static_cast<size_t>(index)] = 1;
     }
     std::fprintf(stderr, "resumed %zu cells from %s%s\n", known.size(), a.resume.c_str(),
                  truncated ? " (its cut-off last line ignored)" : "");
   }
+
+  for (size_t i = 0; i < total; ++i)
+    if (!a.shard.owns(static_cast<long long>(i))) run.skip[i] = 1;
 
   // The journal: the header and every cell as it ends, flushed, so a run stopped any way
   // leaves the cells it finished for --resume.
@@ -398,6 +426,7 @@ int body(const MapArguments& a) {
       extra = {cell.reachable && l.has ? shortestText(l.mpLimit) : "", cell.reachable ? l.status : ""};
     }
     std::vector<std::string> f = mapCsvFields(cell, o, extra);
+    withoutTimes(f);
     std::lock_guard<std::mutex> lock(doneMutex);
     if (journal) {
       std::fprintf(journal, "%s\n", joinCsv(f).c_str());
@@ -407,7 +436,7 @@ int body(const MapArguments& a) {
     ++finished;
     if (cell.reachable)
       std::fprintf(stderr, "[%zu/%zu] cell %d (ix %d, iz %d): mp_max %s kg, %s, %.2f s\n", known + finished,
-                   total, cell.index, cell.ix, cell.iz, o.found ? shortestText(o.mpMax).c_str() : "-",
+                   owned, cell.index, cell.ix, cell.iz, o.found ? shortestText(o.mpMax).c_str() : "-",
                    o.status.c_str(), o.time_s);
   };
   std::exception_ptr failure;
@@ -429,17 +458,11 @@ int body(const MapArguments& a) {
     csv += joinCsv(fields[i]) + "\n";
     if (a.json) cellsJson.push_back(cellJson(fields[i], cells[i], model, a.limit));
   }
-  const bool complete = done == total;
+  const bool complete = done == owned;
   if (!complete)
-    std::fprintf(stderr, "cancelled: %zu of %zu cells done%s\n", done, total,
+    std::fprintf(stderr, "cancelled: %zu of %zu cells done%s\n", done, owned,
                  a.csv.empty() ? "" : ("; continue with --resume " + a.csv).c_str());
-  if (!a.csv.empty()) {
-    writeFileAtomically(a.csv, csv);
-    std::remove(journalPath.c_str());
-    std::fprintf(stderr, "wrote %s (%zu of %zu cells)\n", a.csv.c_str(), done, total);
-  }
-  if (a.json) {
-    json g = {{"kind", arm ? "planar" : "section"},
+  json g = {{"kind", arm ? "planar" : "section"},
               {"nx", grid.nx},
               {"nz", grid.nz},
               {"origin", vectorJson(grid.origin)},
@@ -449,13 +472,35 @@ int body(const MapArguments& a) {
               {"vary", a.vary == MapVary::Goal ? "goal" : "start"},
               {"branch", a.branchText},
               {"fixed_q", configurationJson(model, fixed)}};
-    json j = {
-        {"grid", g}, {"threads", threads}, {"time_s", wall}, {"complete", complete}, {"cells", cellsJson}};
+  // What payload-cli merge checks the parts of one map against: everything a cell's number
+  // depends on (the project, the grid and its inverse kinematics, the limit's mesh).
+  const json study = {{"verb", "map"},           {"project", projectDigest(loaded)},
+                      {"grid", g},               {"limit", a.limit},
+                      {"intervals", a.intervals}, {"cells", total}};
+  const std::string trailer = a.shard.active ? shardTrailer(a.shard, study) : "";
+  if (!a.csv.empty()) {
+    writeFileAtomically(a.csv, csv + trailer);
+    std::remove(journalPath.c_str());
+    std::fprintf(stderr, "wrote %s (%zu of %zu cells)\n", a.csv.c_str(), done, owned);
+  }
+  if (a.json) {
+    json j = {{"grid", g}, {"complete", complete}, {"cells", cellsJson}};
+    if (!a.noTimes) {
+      j["threads"] = threads;
+      j["time_s"] = wall;
+    }
+    if (a.shard.active) {
+      j["shard"] = a.shard.json();
+      j["study"] = study;
+    }
     std::printf("%s\n", j.dump().c_str());
   } else {
-    std::printf("%s", csv.c_str());
-    std::printf("# %zu of %zu cells (%zu unreachable) on %d threads in %.3f s\n", done, total, unreachable,
-                threads, wall);
+    std::printf("%s%s", csv.c_str(), trailer.c_str());
+    if (a.noTimes)
+      std::printf("# %zu of %zu cells (%zu unreachable)\n", done, owned, unreachable);
+    else
+      std::printf("# %zu of %zu cells (%zu unreachable) on %d threads in %.3f s\n", done, owned, unreachable,
+                  threads, wall);
   }
   return complete ? 0 : 1;
 }

@@ -1,6 +1,7 @@
 #include "app/cli/SweepCommand.hpp"
 
 #include "app/cli/CliProject.hpp"
+#include "app/cli/Shard.hpp"
 
 #include "app/cli/LimitCommand.hpp"
 #include "core/direct/ParameterSweep.hpp"
@@ -32,6 +33,8 @@ struct SweepArguments {
   bool limit = false;
   int intervals = 20;
   bool json = false;
+  Shard shard;           // --shard K/N: only the points i with i mod N = K
+  bool noTimes = false;  // --no-times: no wall times in the output
 };
 
 // Splits at top-level commas, so a JSON array value ([30,-90]) stays whole.
@@ -85,15 +88,22 @@ SweepArguments parse(const Arguments& args) {
       out.threads = wholeNumber("--threads", value("--threads"), 1, 1024);
     else if (a == "--intervals")
       out.intervals = wholeNumber("--intervals", value("--intervals"), 2, 5000);
+    else if (a == "--shard")
+      out.shard = parseShard(value("--shard"));
+    else if (a == "--no-times")
+      out.noTimes = true;
     else if (a == "-h" || a == "--help") {
       std::printf(
           "Usage: payload-cli sweep PROJECT --param KEY --values V1,V2,... [--costates paper,exact]\n"
           "                         [--set KEY=VALUE]... [--threads N] [--limit] [--intervals N]\n"
-          "                         [--csv FILE] [--json]\n"
+          "                         [--csv FILE] [--json] [--shard K/N] [--no-times]\n"
           "  mp_max (the paper's search) for each VALUE of project key KEY (a --set path, e.g.\n"
           "  weights.W2, weights.R, task.tf), each formulation; points are independent and run on\n"
           "  --threads threads (default: all cores), with results identical to --threads 1\n"
-          "  --limit  also the direct limit mp_limit per value (slow; see payload-cli limit)\n");
+          "  --limit  also the direct limit mp_limit per value (slow; see payload-cli limit)\n"
+          "  points: value by value, each value's formulations in --costates order (index 0, 1, ...)\n"
+          "  --shard K/N  only the points i with i mod N = K, with what payload-cli merge needs\n"
+          "  --no-times   leave the wall times out (time_s empty or null), for byte-wise comparisons\n");
       throw UsageError("");
     } else if (!a.empty() && a[0] == '-')
       throw UsageError("unknown option '" + a + "'");
@@ -140,13 +150,24 @@ int body(const SweepArguments& a) {
       jobCostates.push_back(l.project.solver.costates == CostateFormulation::Exact ? "exact" : "paper");
     }
   }
+  // This run's points: all, or shard K/N's (index mod N = K), in index order.
+  std::vector<size_t> mine;
+  std::vector<direct::SweepJob> myJobs;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    if (!a.shard.owns(static_cast<long long>(i))) continue;
+    mine.push_back(i);
+    myJobs.push_back(jobs[i]);
+  }
+  if (a.shard.active)
+    std::fprintf(stderr, "shard %s: %zu of the %zu points\n", a.shard.text().c_str(), mine.size(), jobs.size());
   const int threads =
       a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::mutex printMutex;
-  const auto outcomes = direct::runSweep(jobs, threads, [&](int i, const direct::SweepOutcome& o) {
+  const auto outcomes = direct::runSweep(myJobs, threads, [&](int k, const direct::SweepOutcome& o) {
+    const size_t i = mine[static_cast<size_t>(k)];
     std::lock_guard<std::mutex> lock(printMutex);
-    std::fprintf(stderr, "%s (%s): mp_max %.5g kg, %s, %.2f s\n", jobs[static_cast<size_t>(i)].label.c_str(),
-                 jobCostates[static_cast<size_t>(i)].c_str(), o.mpMax, o.status.c_str(), o.time_s);
+    std::fprintf(stderr, "%s (%s): mp_max %.5g kg, %s, %.2f s\n", jobs[i].label.c_str(), jobCostates[i].c_str(),
+                 o.mpMax, o.status.c_str(), o.time_s);
   });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -156,17 +177,20 @@ int body(const SweepArguments& a) {
   csv << "value,costates,mp_max,status,solves,time_s"
       << (a.limit ? ",mp_limit,limit_status,limit_intervals" : "") << "\n";
   bool allFound = true;
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    const auto& o = outcomes[i];
+  for (size_t k = 0; k < mine.size(); ++k) {
+    const size_t i = mine[k];
+    const auto& o = outcomes[k];
     allFound = allFound && o.found && o.status == "found";
     json p = {{"value", valueJson(jobValue[i])},
               {"costates", jobCostates[i]},
               {"mp_max", o.found ? json(o.mpMax) : json(nullptr)},
               {"status", o.status},
               {"solves", o.solves},
-              {"time_s", o.time_s}};
+              {"time_s", a.noTimes ? json(nullptr) : json(o.time_s)}};
+    if (a.shard.active) p["index"] = i;
     csv << '"' << jobValue[i] << "\"," << jobCostates[i] << ',' << (o.found ? std::to_string(o.mpMax) : "")
-        << ',' << o.status << ',' << o.solves << ',' << o.time_s;
+        << ',' << o.status << ',' << o.solves << ',';
+    if (!a.noTimes) csv << o.time_s;
     if (a.limit) {
       if (o.hasLimit) {
         p["mp_limit"] = o.limit.intervals > 0 ? json(o.limit.mpLimit) : json(nullptr);
@@ -181,16 +205,44 @@ int body(const SweepArguments& a) {
     csv << "\n";
     points.push_back(p);
   }
+  // What payload-cli merge checks the parts of one sweep against: the project with the common
+  // --set overrides, the swept key and values, the formulations (as resolved), the limit's mesh.
+  json study;
+  if (a.shard.active) {
+    json values = json::array(), costates = json::array();
+    for (const auto& v : a.values) values.push_back(v);
+    for (size_t f = 0; f < formulations.size(); ++f) costates.push_back(jobCostates[f]);
+    study = {{"verb", "sweep"},
+             {"project", projectDigest(loadProjectForCli(a.project, a.overrides, false))},
+             {"param", a.param},
+             {"values", values},
+             {"costates", costates},
+             {"limit", a.limit},
+             {"intervals", a.intervals},
+             {"points", jobs.size()}};
+  }
+  const std::string trailer = a.shard.active ? shardTrailer(a.shard, study) : "";
   if (!a.csv.empty()) {
-    writeFileAtomically(a.csv, csv.str());
-    std::fprintf(stderr, "wrote %s (%zu points)\n", a.csv.c_str(), jobs.size());
+    writeFileAtomically(a.csv, csv.str() + trailer);
+    std::fprintf(stderr, "wrote %s (%zu points)\n", a.csv.c_str(), mine.size());
   }
   if (a.json) {
-    json j = {{"param", a.param}, {"threads", threads}, {"time_s", wall}, {"points", points}};
+    json j = {{"param", a.param}, {"points", points}};
+    if (!a.noTimes) {
+      j["threads"] = threads;
+      j["time_s"] = wall;
+    }
+    if (a.shard.active) {
+      j["shard"] = a.shard.json();
+      j["study"] = study;
+    }
     std::printf("%s\n", j.dump().c_str());
   } else {
-    std::printf("%s", csv.str().c_str());
-    std::printf("# %zu points on %d threads in %.3f s\n", jobs.size(), threads, wall);
+    std::printf("%s%s", csv.str().c_str(), trailer.c_str());
+    if (a.noTimes)
+      std::printf("# %zu points\n", mine.size());
+    else
+      std::printf("# %zu points on %d threads in %.3f s\n", mine.size(), threads, wall);
   }
   return allFound ? 0 : 1;
 }

@@ -269,7 +269,7 @@ std::map<int, std::vector<std::string>> readMapCsv(const std::string& text, cons
       if (truncated && !line.empty()) *truncated = true;
       break;
     }
-    if (line.empty()) continue;
+    if (line.empty() || line[0] == '#') continue;  // a comment (a shard's trailer, stdout's summary)
     std::vector<std::string> f;
     std::size_t from = 0;
     for (std::size_t k = 0; k <= line.size(); ++k) {

@@ -131,9 +131,9 @@ std::string joinCsv(const std::vector<std::string>& fields);  // comma-separated
 
 // The cells of an earlier run's CSV (complete or partial) of the same grid: per cell index its
 // fields. A last line without its newline (a run stopped while writing it) is dropped and
-// `truncated` set. Throws std::runtime_error naming the line for a header of other columns, a
-// malformed line, a cell index outside the grid, or a cell whose position or reachability is
-// not this grid's (another grid, project or branch). A cell given twice keeps its first line.
+// `truncated` set. Lines starting with '#' are comments and skipped. Throws std::runtime_error
+// naming the line for a header of other columns, a malformed line, a cell index outside the
+// grid, or a cell whose position or reachability is not this grid's (another grid, project or branch). A cell given twice keeps its first line.
 std::map<int, std::vector<std::string>> readMapCsv(const std::string& text, const std::vector<MapCell>& cells,
                                                    bool limit, bool* truncated = nullptr);
 
