@@ -143,3 +143,30 @@ add_test(NAME cli.map.paper_start
 set_tests_properties(cli.map.paper_start PROPERTIES LABELS app
   PASS_REGULAR_EXPRESSION "\"mp_max\":5\\.53[0-9]*,\"q\":\\[60\\.0000000000[0-9]*,-120\\.0000000000[0-9]*\\]")
 payload_cli_bad(map_empty_range "--x needs A < B for 3 cells along it.*exit=2" "map \"$m\" --grid 3x3 --x 1:1")
+
+# map/sweep --shard K/N and payload-cli merge (tests/app/check_shard_merge.sh): three shards merged
+# are the unsharded run's files byte for byte (--no-times); missing, repeated and foreign parts are
+# refused (exit 2) naming them; bad --shard values exit 2.
+add_test(NAME cli.shard.merge_equals_whole
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_shard_merge.sh $<TARGET_FILE:payload-cli>
+          ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json ${CMAKE_CURRENT_BINARY_DIR}/shard_merge)
+set_tests_properties(cli.shard.merge_equals_whole PROPERTIES LABELS app TIMEOUT 120 PASS_REGULAR_EXPRESSION "shard merge ok")
+set(payload_shard_message "--shard needs K/N with whole numbers 0 <= K < N <= 100000 \\(e\\.g\\. 0/4\\), got")
+payload_cli_bad(shard_k_equals_n "${payload_shard_message} '3/3'.*exit=2" "map \"$m\" --grid 3x3 --shard 3/3")
+payload_cli_bad(shard_negative "${payload_shard_message} '-1/2'.*exit=2" "map \"$m\" --grid 3x3 --shard -1/2")
+payload_cli_bad(shard_zero_shards "${payload_shard_message} '1/0'.*exit=2" "sweep \"$m\" --param weights.W2 --values 0,1 --shard 1/0")
+payload_cli_bad(shard_not_a_shard "${payload_shard_message} 'x'.*exit=2" "sweep \"$m\" --param weights.W2 --values 0,1 --shard x")
+payload_cli_bad(merge_no_parts "no parts to merge after out\\.csv.*exit=2" "merge out.csv")
+
+# A study in shards on a real single-node Slurm (label slurm; tests/app/slurm_shards.sh starts and
+# stops munged, slurmctld and slurmd by scripts/slurm.sh, installing them first when missing):
+# sbatch --array over the shards of a map and a sweep, merged, equal to the local run byte for
+# byte. Skipped (exit 77) without root or sudo. Not in sanitizer builds: it checks the shards'
+# arithmetic and the cluster plumbing, both covered by the default build once.
+if(NOT PAYLOAD_SANITIZE)
+  add_test(NAME slurm.shards
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_shards.sh $<TARGET_FILE:payload-cli> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/slurm_shards)
+  set_tests_properties(slurm.shards PROPERTIES LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77
+    PASS_REGULAR_EXPRESSION "slurm shards ok")
+endif()
