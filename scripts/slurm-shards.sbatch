@@ -5,7 +5,8 @@
 #   sbatch --array=0-$((N - 1)) scripts/slurm-shards.sbatch OUT VERB PROJECT [ARGS...]
 # and when every task has ended:
 #   payload-cli merge OUT/VERB.csv OUT/part-*.csv          (or: merge --json OUT/part-*.json)
-# The array must start at 0 and have no gaps (--array=0-7, not 1-8 or 0-7:2): N is its size.
+# The array must start at 0 and have no gaps (--array=0-7, not 1-8 or 0-7:2): N is its size;
+# with SHARDS=N in the environment, any tasks of the N (re-running one: SHARDS=8 sbatch --array=3).
 # payload-cli is taken from $PAYLOAD_CLI (sbatch passes the environment on), else from PATH.
 # A task exits 0 when its part is written (complete, or with the cells a cancel left: merge says
 # which are missing), 2 on bad input.
@@ -21,10 +22,19 @@ fi
 out=$1
 shift
 k=${SLURM_ARRAY_TASK_ID:?not an array task: submit with sbatch --array=0-N-1}
-n=${SLURM_ARRAY_TASK_COUNT:?}
-if [ "${SLURM_ARRAY_TASK_MIN:-0}" -ne 0 ] || [ "${SLURM_ARRAY_TASK_MAX:-0}" -ne $((n - 1)) ]; then
-  echo "slurm-shards: the array must be 0-$((n - 1)) without gaps (it is ${SLURM_ARRAY_TASK_MIN}-${SLURM_ARRAY_TASK_MAX} of $n tasks)" >&2
-  exit 2
+if [ -n "${SHARDS:-}" ]; then
+  n=$SHARDS
+  if [ "$k" -ge "$n" ]; then
+    echo "slurm-shards: array task $k is not one of SHARDS=$n (0-$((n - 1)))" >&2
+    exit 2
+  fi
+else
+  n=${SLURM_ARRAY_TASK_COUNT:?}
+  if [ "${SLURM_ARRAY_TASK_MIN:-0}" -ne 0 ] || [ "${SLURM_ARRAY_TASK_MAX:-0}" -ne $((n - 1)) ]; then
+    echo "slurm-shards: the array must be 0-$((n - 1)) without gaps (it is ${SLURM_ARRAY_TASK_MIN}-${SLURM_ARRAY_TASK_MAX}" \
+      "of $n tasks); to run some tasks of N shards, set SHARDS=N" >&2
+    exit 2
+  fi
 fi
 mkdir -p "$out"
 cli=${PAYLOAD_CLI:-payload-cli}
