@@ -463,20 +463,22 @@ int body(const MapArguments& a) {
     std::fprintf(stderr, "cancelled: %zu of %zu cells done%s\n", done, owned,
                  a.csv.empty() ? "" : ("; continue with --resume " + a.csv).c_str());
   json g = {{"kind", arm ? "planar" : "section"},
-              {"nx", grid.nx},
-              {"nz", grid.nz},
-              {"origin", vectorJson(grid.origin)},
-              {"u", vectorJson(grid.u)},
-              {"v", vectorJson(grid.v)},
-              {"extent", {{grid.a0, grid.a1}, {grid.b0, grid.b1}}},
-              {"vary", a.vary == MapVary::Goal ? "goal" : "start"},
-              {"branch", a.branchText},
-              {"fixed_q", configurationJson(model, fixed)}};
+            {"nx", grid.nx},
+            {"nz", grid.nz},
+            {"origin", vectorJson(grid.origin)},
+            {"u", vectorJson(grid.u)},
+            {"v", vectorJson(grid.v)},
+            {"extent", {{grid.a0, grid.a1}, {grid.b0, grid.b1}}},
+            {"vary", a.vary == MapVary::Goal ? "goal" : "start"},
+            {"branch", a.branchText},
+            {"fixed_q", configurationJson(model, fixed)}};
   // What payload-cli merge checks the parts of one map against: everything a cell's number
   // depends on (the project, the grid and its inverse kinematics, the limit's mesh).
-  const json study = {{"verb", "map"},           {"project", projectDigest(loaded)},
-                      {"grid", g},               {"limit", a.limit},
-                      {"intervals", a.intervals}, {"cells", total}};
+  json study;
+  if (a.shard.active)
+    study = {{"verb", "map"},   {"project", projectDigest(loaded)},
+             {"grid", g},       {"limit", a.limit},
+             {"intervals", a.intervals}, {"cells", total}};
   const std::string trailer = a.shard.active ? shardTrailer(a.shard, study) : "";
   if (!a.csv.empty()) {
     writeFileAtomically(a.csv, csv + trailer);

@@ -31,8 +31,8 @@ class MergeError : public std::runtime_error {
 
 struct Item {
   long long index = 0;
-  std::string row;  // CSV: the row as written
-  json value;       // JSON: the cell or point object (a sweep point without its "index")
+  std::string row;    // CSV: the row as written
+  json value;         // JSON: the cell or point object (a sweep point without its "index")
   std::string where;  // "FILE line L" / "FILE"
 };
 
@@ -40,14 +40,14 @@ struct Part {
   std::string path;
   Shard shard;
   json study;
-  std::string verb;  // "map" or "sweep"
-  std::string header;  // CSV
+  std::string verb;     // "map" or "sweep"
+  std::string header;   // CSV
   long long total = 0;  // cells or points of the study
   std::vector<Item> items;
 };
 
 std::string readWhole(const std::string& path) {
-  if (const std::string why = fileSizeProblem(path, kMaxPartBytes, "the part file"); !why.empty())
+  if (const std::string why = fileSizeProblem(path, kMaxPartBytes, "part file"); !why.empty())
     throw MergeError(why);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MergeError(path + ": cannot be read");
@@ -73,8 +73,8 @@ void readStudy(Part& p) {
 
 void checkOwned(const Part& p, const Item& item) {
   if (item.index < 0 || item.index >= p.total)
-    throw MergeError(item.where + ": " + unit(p.verb) + " " + std::to_string(item.index) + " is not one of the " +
-                     std::to_string(p.total) + " of the study");
+    throw MergeError(item.where + ": " + unit(p.verb) + " " + std::to_string(item.index) +
+                     " is not one of the " + std::to_string(p.total) + " of the study");
   if (!p.shard.owns(item.index))
     throw MergeError(item.where + ": " + unit(p.verb) + " " + std::to_string(item.index) + " is not shard " +
                      p.shard.text() + "'s (its " + unit(p.verb) + "s have index mod " +
@@ -86,7 +86,8 @@ Shard shardOf(const std::string& where, const json& s) {
       !s["count"].is_number_integer())
     throw MergeError(where + ": \"shard\" needs integer index and count");
   try {
-    return parseShard(std::to_string(s["index"].get<long long>()) + "/" + std::to_string(s["count"].get<long long>()));
+    return parseShard(std::to_string(s["index"].get<long long>()) + "/" +
+                      std::to_string(s["count"].get<long long>()));
   } catch (const UsageError&) {
     throw MergeError(where + ": shard " + s.dump() + " is not K/N with 0 <= K < N");
   }
@@ -169,11 +170,13 @@ Part readCsvPart(const std::string& path) {
     }
   }
   if (!haveShard || !haveStudy)
-    throw MergeError(path + ": no '# shard K/N' and '# study' lines (not the CSV of map or sweep --shard K/N)");
+    throw MergeError(path +
+                     ": no '# shard K/N' and '# study' lines (not the CSV of map or sweep --shard K/N)");
   readStudy(p);
   if (p.verb == "map") {
     const std::string expected = joinCsv(mapCsvColumns(p.study.value("limit", false)));
-    if (p.header != expected) throw MergeError(path + " line 1: the header is not the map's (" + expected + ")");
+    if (p.header != expected)
+      throw MergeError(path + " line 1: the header is not the map's (" + expected + ")");
     for (Item& item : rows) {
       const std::string first = item.row.substr(0, item.row.find(','));
       if (first.empty() || first.size() > 12 || first.find_first_not_of("0123456789") != std::string::npos)
@@ -194,8 +197,8 @@ Part readCsvPart(const std::string& path) {
     long long mine = 0;
     for (long long i = p.shard.index; i < p.total; i += p.shard.count) ++mine;
     if (static_cast<long long>(rows.size()) != mine)
-      throw MergeError(path + ": " + std::to_string(rows.size()) + " rows, but shard " + p.shard.text() + " of this " +
-                       std::to_string(p.total) + "-point sweep has " + std::to_string(mine) +
+      throw MergeError(path + ": " + std::to_string(rows.size()) + " rows, but shard " + p.shard.text() +
+                       " of this " + std::to_string(p.total) + "-point sweep has " + std::to_string(mine) +
                        " points (a row missing or repeated)");
     long long i = p.shard.index;
     for (Item& item : rows) {
@@ -232,7 +235,8 @@ std::string firstDifference(const json& a, const json& b) {
 
 std::string listIndices(const std::vector<long long>& cells) {
   std::string s;
-  for (size_t k = 0; k < cells.size() && k < kListedCells; ++k) s += (k ? ", " : "") + std::to_string(cells[k]);
+  for (size_t k = 0; k < cells.size() && k < kListedCells; ++k)
+    s += (k ? ", " : "") + std::to_string(cells[k]);
   if (cells.size() > kListedCells) s += ", ... (" + std::to_string(cells.size()) + " in all)";
   return s;
 }
@@ -246,9 +250,10 @@ int body(const std::string& out, bool asJson, const std::vector<std::string>& pa
       throw MergeError(p.path + " is a part of another study than " + first.path + " (its \"" +
                        firstDifference(first.study, p.study) + "\" differs)");
     if (p.shard.count != first.shard.count)
-      throw MergeError(p.path + " is shard " + p.shard.text() + ", " + first.path + " shard " + first.shard.text() +
-                       ": the parts are not cut into the same number of shards");
-    if (p.header != first.header) throw MergeError(p.path + " line 1: another header than " + first.path + "'s");
+      throw MergeError(p.path + " is shard " + p.shard.text() + ", " + first.path + " shard " +
+                       first.shard.text() + ": the parts are not cut into the same number of shards");
+    if (p.header != first.header)
+      throw MergeError(p.path + " line 1: another header than " + first.path + "'s");
   }
   // Each cell once.
   std::map<long long, const Item*> byIndex;
@@ -266,8 +271,8 @@ int body(const std::string& out, bool asJson, const std::vector<std::string>& pa
     for (const Item& item : p.items) {
       const auto [it, added] = byIndex.emplace(item.index, &item);
       if (!added)
-        throw MergeError(std::string(unit(first.verb)) + " " + std::to_string(item.index) + " is given twice: " +
-                         it->second->where + " and " + item.where);
+        throw MergeError(std::string(unit(first.verb)) + " " + std::to_string(item.index) +
+                         " is given twice: " + it->second->where + " and " + item.where);
     }
   }
   // None missing: whole shards without a part, and cells a given part lacks (a stopped run).
@@ -281,11 +286,11 @@ int body(const std::string& out, bool asJson, const std::vector<std::string>& pa
       if (!shardGiven[static_cast<size_t>(k)])
         absent += (absent.empty() ? "" : ", ") + shard;
       else
-        incomplete += std::string(incomplete.empty() ? "" : "; ") + "shard " + shard + " lacks " + unit(first.verb) +
-                      (cells.size() > 1 ? "s " : " ") + listIndices(cells);
+        incomplete += std::string(incomplete.empty() ? "" : "; ") + "shard " + shard + " lacks " +
+                      unit(first.verb) + (cells.size() > 1 ? "s " : " ") + listIndices(cells);
     }
-    std::string why = "the parts do not cover the " + std::string(first.verb) + " (" + std::to_string(first.total) +
-                      " " + unit(first.verb) + "s):";
+    std::string why = "the parts do not cover the " + std::string(first.verb) + " (" +
+                      std::to_string(first.total) + " " + unit(first.verb) + "s):";
     if (!absent.empty()) why += " no part of shard " + absent + (incomplete.empty() ? "" : ";");
     if (!incomplete.empty()) why += " " + incomplete + " (resume that shard with --resume)";
     throw MergeError(why);
@@ -304,7 +309,8 @@ int body(const std::string& out, bool asJson, const std::vector<std::string>& pa
     writeFileAtomically(out, csv);
   }
   std::fprintf(stderr, "merged %zu parts of a %lld-%s %s (%d shards)%s\n", parts.size(), first.total,
-               unit(first.verb), first.verb.c_str(), first.shard.count, asJson ? "" : (" into " + out).c_str());
+               unit(first.verb), first.verb.c_str(), first.shard.count,
+               asJson ? "" : (" into " + out).c_str());
   return 0;
 }
 
@@ -340,12 +346,14 @@ int runMergeCommand(const Arguments& args) {
       std::string line;
       while (existing && std::getline(existing, line))
         if (line.rfind("# shard ", 0) == 0)
-          throw UsageError(out + " is a shard's output, not overwritten: give the merged file first "
-                                 "(payload-cli merge OUT.csv PART.csv...)");
+          throw UsageError(out +
+                           " is a shard's output, not overwritten: give the merged file first "
+                           "(payload-cli merge OUT.csv PART.csv...)");
     }
     if (positional.empty())
-      throw UsageError(asJson ? "usage: payload-cli merge --json PART.json... (see --help)"
-                              : "no parts to merge after " + out + " (payload-cli merge OUT.csv PART.csv...)");
+      throw UsageError(asJson
+                           ? "usage: payload-cli merge --json PART.json... (see --help)"
+                           : "no parts to merge after " + out + " (payload-cli merge OUT.csv PART.csv...)");
     return body(out, asJson, positional);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "payload-cli merge: %s\n", error.what());

@@ -11,8 +11,9 @@
 namespace payload::cli {
 
 Shard parseShard(const std::string& text) {
-  const std::string problem = "--shard needs K/N with whole numbers 0 <= K < N <= " +
-                              std::to_string(kMaxShards) + " (e.g. 0/4), got '" + text + "'";
+  const std::string problem =
+      "--shard needs K/N with whole numbers 0 <= K < N <= " + std::to_string(kMaxShards) +
+      " (e.g. 0/4), got '" + text + "'";
   const size_t slash = text.find('/');
   if (slash == std::string::npos) throw UsageError(problem);
   auto whole = [&](const std::string& part) {

@@ -16,8 +16,8 @@ namespace payload::cli {
 struct LoadedProject;
 
 struct Shard {
-  int index = 0;  // K
-  int count = 1;  // N; 1: the whole study
+  int index = 0;        // K
+  int count = 1;        // N; 1: the whole study
   bool active = false;  // --shard given
 
   bool owns(long long cell) const { return cell % count == index; }
