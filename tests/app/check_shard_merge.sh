@@ -1,8 +1,9 @@
 #!/bin/sh
 # map/sweep --shard K/N and payload-cli merge without Slurm: shards 0/3, 1/3, 2/3 merged give the
 # unsharded run's files byte for byte (--no-times; CSV and JSON, map and sweep; without
-# --no-times every column but time_s); a missing shard, a missing cell, a cell or row given
-# twice, a part of another study and a forgotten OUT are refused with exit 2 and a message.
+# --no-times every column but time_s); a shard resumes from its own CSV or the whole map's; a
+# missing shard, a missing cell, a cell or row given twice, a part of another study and a
+# forgotten OUT are refused with exit 2 and a message.
 #   check_shard_merge.sh PAYLOAD_CLI PROJECT WORKDIR
 set -eu
 cli=$(realpath "$1") project=$(realpath "$2") work=$3
@@ -42,6 +43,14 @@ for f in map.csv map.json sweep.csv sweep.json; do
   cmp "$f" "$base-merged.$ext" || fail "merged $f differs from the unsharded run"
 done
 grep -q ',unreachable,' map.csv || fail "no unreachable cell in the map"
+
+# A shard resumes from its own CSV (its '# shard'/'# study' trailer skipped) or from the whole
+# map's (the other shards' cells left out): nothing left to solve, the same file.
+"$cli" map "$project" $map --no-times --shard 1/3 --resume m1.csv --csv r1.csv > /dev/null 2> r1.log
+grep -q "resumed 4 cells from m1.csv" r1.log || fail "resume from a shard's CSV: $(cat r1.log)"
+"$cli" map "$project" $map --no-times --shard 1/3 --resume map.csv --csv r2.csv > /dev/null 2> r2.log
+grep -q "resumed 4 cells from map.csv" r2.log || fail "resume a shard from the whole map: $(cat r2.log)"
+cmp r1.csv m1.csv && cmp r2.csv m1.csv || fail "a resumed shard differs from the shard"
 
 # With times: every column but time_s (the 11th) as the unsharded run's.
 for k in 0 1 2; do
