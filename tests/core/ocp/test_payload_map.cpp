@@ -235,4 +235,19 @@ TEST(PayloadMap, ResumingACutOffCsvGivesTheSameFile) {
   EXPECT_THROW(readMapCsv(whole, cells, true), std::runtime_error);  // the header of a --limit map
 }
 
+TEST(PayloadMap, CommentLinesOfAShardsCsvAreSkipped) {
+  // A shard's CSV ends with '# shard K/N' and '# study {...}'; stdout's with a '#' summary.
+  const OptimalControlProblem p = twoLink();
+  const std::vector<MapCell> cells = mapCells(p, threeByThree(p), {});
+  std::string text = joinCsv(mapCsvColumns(false)) + "\n";
+  for (int i : {1, 4, 7}) text += joinCsv(mapCsvFields(cells[static_cast<size_t>(i)], {})) + "\n";
+  text += "# shard 1/3\n# study {\"verb\":\"map\"}\n# 3 of 9 cells (3 unreachable)\n";
+  bool truncated = true;
+  const auto known = readMapCsv(text, cells, false, &truncated);
+  EXPECT_FALSE(truncated);
+  ASSERT_EQ(known.size(), 3u);
+  EXPECT_EQ(known.begin()->first, 1);
+  EXPECT_EQ(known.rbegin()->first, 7);
+}
+
 }  // namespace
