@@ -61,10 +61,11 @@ write_config() {
     "${as_root[@]}" su -s /bin/sh munge -c "mungekey -c -f -k '$state/munge/munge.key'"
   fi
   # The settings checked on a 2-core Debian 12 machine (no cgroup plugin: the sandbox may not
-  # allow one); ports off the defaults so a system Slurm on 6817/6818 is left alone.
+  # allow one); ports off the defaults so a system Slurm on 6817/6818 is left alone; the node at
+  # 127.0.0.1, so the host name need not resolve.
   "${as_root[@]}" tee "$state/slurm.conf" > /dev/null << EOF
 ClusterName=payload
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=${PAYLOAD_SLURMCTLD_PORT:-16817}
 SlurmdPort=${PAYLOAD_SLURMD_PORT:-16818}
 SlurmUser=root
@@ -86,7 +87,7 @@ SlurmctldPidFile=$state/slurmctld.pid
 SlurmdPidFile=$state/slurmd.pid
 SlurmctldLogFile=$state/slurmctld.log
 SlurmdLogFile=$state/slurmd.log
-NodeName=$host CPUs=$cpus State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
 PartitionName=main Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
 }
