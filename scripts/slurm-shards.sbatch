@@ -8,6 +8,8 @@
 # The array must start at 0 and have no gaps (--array=0-7, not 1-8 or 0-7:2): N is its size;
 # with SHARDS=N in the environment, any tasks of the N (re-running one: SHARDS=8 sbatch --array=3).
 # payload-cli is taken from $PAYLOAD_CLI (sbatch passes the environment on), else from PATH.
+# A map task whose part is already there (OUT/part-K.csv, or the OUT/part-K.csv.partial journal of
+# a task that was stopped) continues from it (--resume): re-submitting the array finishes a map.
 # A task exits 0 when its part is written (complete, or with the cells a cancel left: merge says
 # which are missing), 2 on bad input.
 #SBATCH --job-name=payload-shards
@@ -39,6 +41,13 @@ fi
 mkdir -p "$out"
 cli=${PAYLOAD_CLI:-payload-cli}
 echo "slurm-shards: job ${SLURM_ARRAY_JOB_ID:-?} task $k of $n on $(hostname -s): $cli $* --shard $k/$n" >&2
+if [ "${1:-}" = map ]; then  # map refuses a part of another study (its "# study" line)
+  if [ -s "$out/part-$k.csv.partial" ]; then
+    set -- "$@" --resume "$out/part-$k.csv.partial"
+  elif [ -s "$out/part-$k.csv" ]; then
+    set -- "$@" --resume "$out/part-$k.csv"
+  fi
+fi
 status=0
 "$cli" "$@" --shard "$k/$n" --threads "${SLURM_CPUS_PER_TASK:-1}" --csv "$out/part-$k.csv" --json \
   > "$out/part-$k.json.tmp" || status=$?

@@ -265,6 +265,22 @@ json cellJson(const std::vector<std::string>& f, const MapCell& cell, const Robo
   return c;
 }
 
+// "" when `text` (a map CSV) has no "# study" line or the same study; else the first key of the
+// study that differs ("study" itself when the line is not JSON).
+std::string otherStudy(const std::string& text, const json& study) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("# study ", 0) != 0) continue;
+    json theirs = json::parse(line.substr(8), nullptr, false);
+    if (theirs.is_discarded() || !theirs.is_object()) return "study";
+    for (auto it = study.begin(); it != study.end(); ++it)
+      if (!theirs.contains(it.key()) || theirs[it.key()] != it.value()) return it.key();
+    return "";
+  }
+  return "";
+}
+
 int body(const MapArguments& a) {
   const auto start = std::chrono::steady_clock::now();
   InterruptGuard interruptGuard;
@@ -342,6 +358,22 @@ int body(const MapArguments& a) {
     if (a.noTimes && f.size() > 10) f[10].clear();
   };
 
+  json g = {{"kind", arm ? "planar" : "section"},
+            {"nx", grid.nx},
+            {"nz", grid.nz},
+            {"origin", vectorJson(grid.origin)},
+            {"u", vectorJson(grid.u)},
+            {"v", vectorJson(grid.v)},
+            {"extent", {{grid.a0, grid.a1}, {grid.b0, grid.b1}}},
+            {"vary", a.vary == MapVary::Goal ? "goal" : "start"},
+            {"branch", a.branchText},
+            {"fixed_q", configurationJson(model, fixed)}};
+  // What payload-cli merge checks the parts of one map against: everything a cell's number
+  // depends on (the project, the grid and its inverse kinematics, the limit's mesh).
+  const json study = {{"verb", "map"},           {"project", projectDigest(loaded)},
+                      {"grid", g},               {"limit", a.limit},
+                      {"intervals", a.intervals}, {"cells", total}};
+
   // Every known cell's CSV fields (resumed or computed now); empty: not known.
   std::vector<std::vector<std::string>> fields(total);
   MapRunOptions run;
@@ -350,7 +382,13 @@ int body(const MapArguments& a) {
     bool truncated = false;
     std::map<int, std::vector<std::string>> known;
     try {
-      known = readMapCsv(readWhole(a.resume), cells, a.limit, &truncated);
+      const std::string text = readWhole(a.resume);
+      // A shard's file (or journal) names its study: resuming it into another (another
+      // project or --set, the same grid) would keep numbers of that other study.
+      const std::string other = otherStudy(text, study);
+      if (!other.empty())
+        throw UsageError(a.resume + ": the cells of another study (its \"" + other + "\" differs from this run's)");
+      known = readMapCsv(text, cells, a.limit, &truncated);
     } catch (const std::runtime_error& error) {
       throw UsageError(a.resume + ": " + error.what());
     }
@@ -380,7 +418,7 @@ int body(const MapArguments& a) {
   if (!a.csv.empty()) {
     journal = std::fopen(journalPath.c_str(), "w");
     if (!journal) throw std::runtime_error(journalPath + ": cannot be written");
-    std::fprintf(journal, "%s\n", columns.c_str());
+    std::fprintf(journal, "%s\n%s", columns.c_str(), a.shard.active ? shardTrailer(a.shard, study).c_str() : "");
     for (const auto& f : fields)
       if (!f.empty()) std::fprintf(journal, "%s\n", joinCsv(f).c_str());
     std::fflush(journal);
@@ -462,23 +500,6 @@ int body(const MapArguments& a) {
   if (!complete)
     std::fprintf(stderr, "cancelled: %zu of %zu cells done%s\n", done, owned,
                  a.csv.empty() ? "" : ("; continue with --resume " + a.csv).c_str());
-  json g = {{"kind", arm ? "planar" : "section"},
-            {"nx", grid.nx},
-            {"nz", grid.nz},
-            {"origin", vectorJson(grid.origin)},
-            {"u", vectorJson(grid.u)},
-            {"v", vectorJson(grid.v)},
-            {"extent", {{grid.a0, grid.a1}, {grid.b0, grid.b1}}},
-            {"vary", a.vary == MapVary::Goal ? "goal" : "start"},
-            {"branch", a.branchText},
-            {"fixed_q", configurationJson(model, fixed)}};
-  // What payload-cli merge checks the parts of one map against: everything a cell's number
-  // depends on (the project, the grid and its inverse kinematics, the limit's mesh).
-  json study;
-  if (a.shard.active)
-    study = {{"verb", "map"},   {"project", projectDigest(loaded)},
-             {"grid", g},       {"limit", a.limit},
-             {"intervals", a.intervals}, {"cells", total}};
   const std::string trailer = a.shard.active ? shardTrailer(a.shard, study) : "";
   if (!a.csv.empty()) {
     writeFileAtomically(a.csv, csv + trailer);

@@ -51,6 +51,12 @@ grep -q "resumed 4 cells from m1.csv" r1.log || fail "resume from a shard's CSV:
 "$cli" map "$project" $map --no-times --shard 1/3 --resume map.csv --csv r2.csv > /dev/null 2> r2.log
 grep -q "resumed 4 cells from map.csv" r2.log || fail "resume a shard from the whole map: $(cat r2.log)"
 cmp r1.csv m1.csv && cmp r2.csv m1.csv || fail "a resumed shard differs from the shard"
+# ... but not into another study (here another --set): its '# study' line says so.
+status=0
+"$cli" map "$project" $map --set task.tf=1.1 --no-times --shard 1/3 --resume m1.csv --csv r3.csv > /dev/null 2> r3.log ||
+  status=$?
+[ "$status" -eq 2 ] && grep -q 'm1.csv: the cells of another study (its "project" differs' r3.log ||
+  fail "a shard resumed into another study: exit $status, $(cat r3.log)"
 
 # With times: every column but time_s (the 11th) as the unsharded run's.
 for k in 0 1 2; do
