@@ -24,6 +24,7 @@ cases=(
   "$two|task.tf=3"
   "models/threelink/threelink.json|"
   "models/puma560/puma560.json|"
+  "models/puma560/puma560.json|task.tf=2"
 )
 for extra in models/ur5/ur5.json models/panda/panda.json; do
   [[ -f "$here/$extra" ]] && cases+=("$extra|")
