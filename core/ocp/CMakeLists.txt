@@ -1,6 +1,7 @@
 target_sources(payload_core PRIVATE
   HamiltonianSystem.cpp
   JointLimits.cpp
+  LightJoints.cpp
   MaxPayloadSearch.cpp
   OcpResult.cpp
   OcpSolver.cpp

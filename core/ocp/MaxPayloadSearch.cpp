@@ -1,6 +1,7 @@
 #include "core/ocp/MaxPayloadSearch.hpp"
 
 #include "core/io/Project.hpp"
+#include "core/ocp/LightJoints.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -234,6 +235,7 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
                        "): feasibility is not known";
       else
         out.message += "no direct method was run: feasibility is not known";
+      if (const std::string light = lightJointNote(problem); !light.empty()) out.message += "; " + light;
     }
     out.time_s = elapsed(start);
     return out;

@@ -1,6 +1,7 @@
 payload_add_gtest(core_ocp_tests core
   test_hamiltonian_system.cpp
   test_joint_limits.cpp
+  test_light_joints.cpp
   test_max_payload_search.cpp
 )
 # The workspace map and the spatial inverse kinematics it uses (a target of their own: small to build).
