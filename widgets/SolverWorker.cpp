@@ -91,6 +91,13 @@ void SolverWorker::solve(SolveRequestPtr request) {
   OcpSolveOptions options = request->options;
   options.cancel = request->cancel.get();
   options.progress = progressEmitter(this, request->id, request->problem.model);
+  // When the warm start, the cold starts and the continuation all fail: the direct-seeded
+  // start, as payload-cli solve (one payload: the fixed-payload problem at once).
+  if (!options.seed) {
+    direct::FixedPayloadOptions fixed;
+    fixed.frontier = false;
+    direct::useDirectSeed(options, fixed);
+  }
   OcpResult result;
   const bool sameArm = request->warm && request->warm->problem.model == request->problem.model;
   if (sameArm) {
@@ -127,6 +134,7 @@ void SolverWorker::search(SearchRequestPtr request) {
   }
   PayloadSearchOptions options = request->options;
   options.solve.cancel = request->cancel.get();
+  if (!options.solve.seed) direct::useDirectSeed(options.solve);  // as payload-cli maxpayload
   if (kind == SearchKind::Explicit)
     options.solve.progress = progressEmitter(this, id, request->problem.model);
   options.onAccepted = [this, id, kind](const std::shared_ptr<const OcpResult>& r) {
