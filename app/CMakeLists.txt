@@ -5,7 +5,7 @@ target_link_libraries(payload-cli PRIVATE payload_core payload_warnings)
 if(PAYLOAD_BUILD_GUI)
   # The window as a library so the QtTests drive the same code the executable runs.
   add_library(payload_studio_app STATIC
-    MainWindow.cpp MainWindowFiles.cpp MainWindowRuns.cpp MainWindowSweep.cpp ProjectSession.cpp Autosave.cpp AtomicExport.cpp
+    MainWindow.cpp MainWindowFiles.cpp MainWindowRuns.cpp MainWindowSweep.cpp MainWindowMap.cpp ProjectSession.cpp Autosave.cpp AtomicExport.cpp
     ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
   set_target_properties(payload_studio_app PROPERTIES AUTOMOC ON AUTORCC ON)
   target_link_libraries(payload_studio_app PUBLIC payload_widgets PRIVATE payload_warnings)

@@ -10,6 +10,7 @@
 #include "widgets/JointAnglePlot.hpp"
 #include "widgets/ParameterPanel.hpp"
 #include "widgets/PathPlot.hpp"
+#include "widgets/PayloadMapPanel.hpp"
 #include "widgets/ReplayRunner.hpp"
 #include "widgets/SolverController.hpp"
 #include "widgets/SwitchingPlot.hpp"
@@ -437,6 +438,7 @@ void MainWindow::setSession(ProjectSession session) {
   if (!locked.isEmpty()) lines << tr("Locked off the chain: %1").arg(locked.join(QStringLiteral(", ")));
   for (const auto& w : session_.warnings) lines << QString::fromStdString(w);
   if (!lines.isEmpty()) statusBar()->showMessage(lines.join(QStringLiteral("; ")), 8000);
+  mapPanel_->setArm(session_.model, project_);
   requestSolve(false, true);
   emit sessionChanged();
 }
@@ -461,6 +463,7 @@ void MainWindow::onParametersChanged(bool dragging) {
       !(controller_->searchRunning() && controller_->runningSearchKind() == SearchKind::Explicit))
     clearSearchOverlays();
   requestSolve(true, false);
+  mapPanel_->taskChanged(project_);  // a map of the task before this change is cancelled
   (void)dragging;
 }
 

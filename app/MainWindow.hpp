@@ -33,12 +33,18 @@ class QSlider;
 class QSplitter;
 class QToolButton;
 
+namespace payload {
+struct MapCell;
+}
+
 namespace payload::widgets {
 class ArmGeometry;
 class ArmView;
 class CostatePlot;
 class JointAnglePlot;
 class ParameterPanel;
+class PayloadMapPanel;
+struct MapRunInfo;
 class PathPlot;
 class ReplayRunner;
 class SolverController;
@@ -111,6 +117,9 @@ class MainWindow : public QMainWindow {
   widgets::SweepPanel* sweepPanel() const { return sweepPanel_; }
   QDockWidget* sweepDock() const { return sweepDock_; }
   bool directLimitRunning() const;
+  // The payload-map dock (MainWindowMap.cpp): a click on a cell loads its task.
+  widgets::PayloadMapPanel* mapPanel() const { return mapPanel_; }
+  QDockWidget* mapDock() const { return mapDock_; }
 
   // The window on its screen: a size that fits the screen's available area (the one saved
   // for a screen of this size when there is one, else 1500×940 or less), moved inside it.
@@ -207,6 +216,8 @@ class MainWindow : public QMainWindow {
   std::optional<OptimalControlProblem> currentProblem(QString* why);
   void buildSweepUi(QMenu* run);
   void loadSweepRun(const std::shared_ptr<const widgets::SweepPoint>& point);
+  void buildMapUi();
+  void loadMapCell(const std::shared_ptr<const widgets::MapRunInfo>& run, const MapCell& cell, double mpMax);
   void onDirectLimit(const std::shared_ptr<const widgets::LimitRun>& run);
   void requestTruth();
   void onTruth(quint64 id, widgets::TruthPtr truth);
@@ -257,6 +268,8 @@ class MainWindow : public QMainWindow {
   widgets::SweepPanel* sweepPanel_ = nullptr;
   QDockWidget* sweepDock_ = nullptr;
   widgets::LimitRunner* limitRunner_ = nullptr;
+  widgets::PayloadMapPanel* mapPanel_ = nullptr;
+  QDockWidget* mapDock_ = nullptr;
   std::shared_ptr<const RobotModel> limitFor_;  // the arm of the direct limit last started
 
   widgets::ResultPtr shown_;  // last good solution on screen

@@ -119,6 +119,7 @@ void MainWindow::buildMenus() {
                  &MainWindow::clearOverlays);
 
   buildSweepUi(run);
+  buildMapUi();
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About"), this, [this] {

@@ -13,6 +13,9 @@ add_library(payload_widgets STATIC
   ParameterPanel.cpp
   ReplayRunner.cpp
   PathPlot.cpp
+  PayloadMapPanel.cpp
+  PayloadMapPlot.cpp
+  PayloadMapRunner.cpp
   SolverController.cpp
   SolverWorker.cpp
   SweepPanel.cpp

@@ -188,6 +188,7 @@ std::vector<MapCellOutcome> runPayloadMap(const OptimalControlProblem& base,
     c.found = r.found;
     c.mpMax = r.mpMax;
     c.status = r.status;
+    c.searchEnd = r.searchEnd;
     c.solves = r.solves;
     c.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (options.done) options.done(cells[i], c);

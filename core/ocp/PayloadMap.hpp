@@ -96,6 +96,9 @@ struct MapCellOutcome {
   bool found = false;
   double mpMax = 0.0;  // kg
   std::string status;  // the search's (MaxPayloadSearch), "" for an unreachable cell
+  // How the search ended (MaxPayloadSearch's searchEnd: "fold", "limit", "unresolved"); ""
+  // when nothing was found or the cell is unreachable. Not a column of the map's CSV.
+  std::string searchEnd;
   int solves = 0;
   double time_s = 0.0;  // s, this cell's search
 };

@@ -30,6 +30,16 @@ payload_add_qtest(studio_extras test_studio_extras.cpp)
 # The trade-off explorer (issue 7): sweep panel against core's search, cancel, click, limit overlay.
 payload_add_qtest(studio_sweep test_studio_sweep.cpp)
 set_tests_properties(widgets.studio_sweep PROPERTIES TIMEOUT 600)
+# The payload-map dock: its values against core's map, its CSV against payload-cli map's,
+# the click that loads a cell's task, cancel (bounded, scaled under a sanitizer as above).
+payload_add_qtest(studio_map test_studio_map.cpp)
+if(PAYLOAD_SANITIZE MATCHES "thread")
+  target_compile_definitions(studio_map PRIVATE PAYLOAD_TIME_FACTOR=30)
+elseif(PAYLOAD_SANITIZE)
+  target_compile_definitions(studio_map PRIVATE PAYLOAD_TIME_FACTOR=4)
+endif()
+target_compile_definitions(studio_map PRIVATE PAYLOAD_CLI="$<TARGET_FILE:payload-cli>")
+add_dependencies(studio_map payload-cli)
 # Real robot descriptions: the tip choice, locked joints, the constraint boxes, the
 # joint-angle plot and the limit violations on the plots and in the status bar.
 payload_add_qtest(studio_limits test_studio_limits.cpp)
