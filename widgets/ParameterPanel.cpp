@@ -203,7 +203,13 @@ void ParameterPanel::setProject(const Project& project, const RobotModel& model)
       (end == 0 ? q0_ : qf_).push_back(c);
     }
   }
-  for (auto& e : exact_) e.assign(static_cast<size_t>(n), std::numeric_limits<double>::quiet_NaN());
+  // The project's own angles, unrounded (e.g. a payload-map cell's inverse kinematics): the
+  // boxes show them to their decimals, the project keeps them until a joint is moved.
+  for (int end = 0; end < 2; ++end) {
+    const auto& values = end == 0 ? project.task.q0Degrees : project.task.qfDegrees;
+    exact_[end].assign(static_cast<size_t>(n), std::numeric_limits<double>::quiet_NaN());
+    for (size_t i = 0; i < values.size() && i < exact_[end].size(); ++i) exact_[end][i] = values[i];
+  }
   if (auto planar = planarArmOf(model)) {
     endpoints_ = new EndpointEntry(std::move(*planar));
     endpoints_->setObjectName(QStringLiteral("endpointEntry"));
