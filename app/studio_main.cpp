@@ -1,15 +1,17 @@
 // payload-studio: the desktop application.
 //   payload-studio [PROJECT.json] [--find-max-payload] [--pin-w2 A,B,...] [--time T] [--fail-mp MP]
-//                  [--size WxH] [--presentation] [--screenshot OUT.png [--screenshot-delay S]]
+//                  [--size WxH] [--presentation] [--map NXxNZ] [--screenshot OUT.png [--screenshot-delay S]]
 // The options open the window in a given state (used for the screenshots in docs/); with
 // --screenshot the window is grabbed after S seconds (default 4) and the program exits.
 #include "app/Autosave.hpp"
 #include "app/MainWindow.hpp"
 #include "widgets/ParameterPanel.hpp"
+#include "widgets/PayloadMapPanel.hpp"
 #include "widgets/ValueControls.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QSlider>
 #include <QTimer>
 
@@ -46,7 +48,10 @@ int main(int argc, char** argv) {
   QCommandLineOption screenshotDelay(QStringLiteral("screenshot-delay"),
                                      QStringLiteral("Seconds before the picture (default 4)"),
                                      QStringLiteral("s"));
-  parser.addOptions({findMax, pinW2, time, failMp, size, presentation, screenshot, screenshotDelay});
+  QCommandLineOption map(QStringLiteral("map"),
+                         QStringLiteral("Open the payload map and run it on its default grid, NX×NZ cells"),
+                         QStringLiteral("NXxNZ"));
+  parser.addOptions({findMax, pinW2, time, failMp, size, presentation, map, screenshot, screenshotDelay});
   parser.process(application);
 
   payload::app::MainWindow window;
@@ -83,6 +88,19 @@ int main(int argc, char** argv) {
       panel->mp()->setValue(mp);
       window.solveNow();
     });
+  }
+  if (parser.isSet(map)) {
+    const QStringList counts = parser.value(map).split(QLatin1Char('x'));
+    bool okX = false, okZ = false;
+    const int nx = counts.size() == 2 ? counts[0].toInt(&okX) : 0, nz = counts.size() == 2 ? counts[1].toInt(&okZ) : 0;
+    if (!okX || !okZ || nx < 1 || nz < 1) {
+      std::fprintf(stderr, "--map: '%s' is not NXxNZ (two whole numbers of cells, e.g. 16x16)\n",
+                   qPrintable(parser.value(map)));
+      return 2;
+    }
+    window.mapDock()->show();
+    window.mapPanel()->setCells(nx, nz);
+    QTimer::singleShot(0, &window, [&window] { window.mapPanel()->run(); });
   }
   if (parser.isSet(findMax)) QTimer::singleShot(0, &window, [&window] { window.findMaxPayload(); });
 

@@ -6,6 +6,7 @@
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_item.h>
 #include <qwt_plot_picker.h>
+#include <qwt_plot_rescaler.h>
 #include <qwt_plot_spectrogram.h>
 #include <qwt_raster_data.h>
 #include <qwt_scale_map.h>
@@ -172,6 +173,12 @@ PayloadMapPlot::PayloadMapPlot(QWidget* parent) : QwtPlot(parent), values_(std::
     const int cell = cellAt(p);
     if (cell >= 0) emit cellClicked(cell);
   });
+  // Metres on both axes at one scale: the workspace keeps its shape in any dock size.
+  rescaler_ = new QwtPlotRescaler(canvas(), QwtAxis::XBottom, QwtPlotRescaler::Fitting);
+  rescaler_->setAspectRatio(1.0);
+  rescaler_->setAspectRatio(QwtAxis::YRight, 0.0);  // the colour bar's kg: not a length
+  rescaler_->setAspectRatio(QwtAxis::XTop, 0.0);
+  rescaler_->setExpandingDirection(QwtPlotRescaler::ExpandBoth);
   canvas()->setMouseTracking(true);
   canvas()->installEventFilter(this);
   MapGrid empty;
@@ -200,6 +207,9 @@ void PayloadMapPlot::setGrid(const MapGrid& grid, const QString& xTitle, const Q
   const QwtInterval ia = spectrogram_->data()->interval(Qt::XAxis), ib = spectrogram_->data()->interval(Qt::YAxis);
   setAxisScale(QwtAxis::XBottom, ia.minValue(), ia.maxValue());
   setAxisScale(QwtAxis::YLeft, ib.minValue(), ib.maxValue());
+  rescaler_->setIntervalHint(QwtAxis::XBottom, ia);
+  rescaler_->setIntervalHint(QwtAxis::YLeft, ib);
+  rescaler_->rescale();
   updateScales();
   replotNow();
 }

@@ -18,6 +18,7 @@
 #include <vector>
 
 class QwtPlotPicker;
+class QwtPlotRescaler;
 
 namespace payload::widgets {
 
@@ -72,6 +73,7 @@ class PayloadMapPlot : public QwtPlot {
   MapSpectrogram* spectrogram_;
   MapMarksItem* marks_;
   QwtPlotPicker* picker_;
+  QwtPlotRescaler* rescaler_;
   std::vector<QString> tips_;
   double contour_ = 0.0;  // kg
   bool replotPending_ = false;
