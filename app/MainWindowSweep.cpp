@@ -4,6 +4,7 @@
 
 #include "core/ocp/OptimalControlProblem.hpp"
 #include "widgets/ParameterPanel.hpp"
+#include "widgets/PayloadMapPanel.hpp"
 #include "widgets/SolverController.hpp"
 #include "widgets/SweepPanel.hpp"
 #include "widgets/SweepRunner.hpp"
@@ -155,6 +156,7 @@ void MainWindow::loadSweepRun(const std::shared_ptr<const SweepPoint>& point) {
     panel_->setProject(project_, *session_.model);
   }
   onSolved(0, point->outcome.final, point->trajectory);
+  mapPanel_->taskChanged(project_);  // another task: a map of the one before is cancelled
   setModified(true);
   panel_->setMaxPayload(point->outcome.mpMax, true, false, tr("(sweep point)"));
   statusBar()->showMessage(

@@ -19,9 +19,11 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTemporaryDir>
+#include <QTimer>
 
 #include <qwt_plot_canvas.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -85,12 +87,28 @@ class StudioMapTest : public QObject {
 
     std::vector<int> progress;
     connect(panel->progressBar(), &QProgressBar::valueChanged, [&](int v) { progress.push_back(v); });
+    // The event loop keeps turning while the map runs: the largest gap between 20 ms ticks.
+    QElapsedTimer clock;
+    qint64 last = 0, worstGap = 0;
+    QTimer tick;
+    tick.setInterval(20);
+    connect(&tick, &QTimer::timeout, [&] {
+      const qint64 now = clock.elapsed();
+      worstGap = std::max(worstGap, now - last);
+      last = now;
+    });
     QSignalSpy finished(panel, &widgets::PayloadMapPanel::mapFinished);
+    QTest::qWait(200);  // the dock's first layout and paint, before the clock starts
+    clock.start();
+    tick.start();
     QVERIFY(panel->run());
     QVERIFY(panel->running());
     QVERIFY(!panel->runButton()->isEnabled());
     QVERIFY(finished.wait(60000 * kTimeFactor));
+    tick.stop();
     QCOMPARE(finished.takeFirst().at(0).toBool(), false);
+    qInfo("3x3 map took %lld ms; largest event-loop gap %lld ms", clock.elapsed(), worstGap);
+    QVERIFY2(worstGap < 1500 * kTimeFactor, qPrintable(QStringLiteral("UI thread blocked for %1 ms").arg(worstGap)));
     // The cells arrived one by one: the bar passed through intermediate counts.
     QVERIFY2(progress.size() >= 3 && progress.back() == 9, qPrintable(QString::number(progress.size())));
 
@@ -143,7 +161,11 @@ class StudioMapTest : public QObject {
     QCOMPARE(plot->contourLevel(), 10.0);
 
     // The tooltip of a cell names its position, mp_max and how its search ended.
+    QElapsedTimer paint;
+    paint.start();
     plot->replotNow();
+    plot->repaint();
+    qInfo("one replot and repaint of the map: %lld ms", paint.elapsed());
     QCoreApplication::processEvents();
     const QString tip = plot->toolTipAt(plot->pixelOfCell(4));
     QVERIFY2(tip.contains(QStringLiteral("x = 1.500 m, z = 0.000 m")) &&
