@@ -10,6 +10,8 @@
 #include <QDockWidget>
 #include <QMenu>
 #include <QMenuBar>
+#include <QScrollArea>
+#include <QStyle>
 #include <QSignalBlocker>
 #include <QStatusBar>
 
@@ -23,7 +25,15 @@ void MainWindow::buildMapUi() {
   mapPanel_ = new PayloadMapPanel;
   mapDock_ = new QDockWidget(tr("Payload map"), this);
   mapDock_->setObjectName(QStringLiteral("mapDock"));
-  mapDock_->setWidget(mapPanel_);
+  // Scrolls when the window is too low for the section's controls and the plot together.
+  auto* scroll = new QScrollArea;
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(mapPanel_);
+  // As wide as the panel wants (a scroll area alone would ask for little): no horizontal bar.
+  scroll->setMinimumWidth(mapPanel_->sizeHint().width() + scroll->style()->pixelMetric(QStyle::PM_ScrollBarExtent) +
+                          2 * scroll->frameWidth() + 8);
+  mapDock_->setWidget(scroll);
   addDockWidget(Qt::RightDockWidgetArea, mapDock_);
   mapDock_->hide();
   mapPanel_->setProjectSource([this](Project& project, std::shared_ptr<const RobotModel>& model, QString* why) {

@@ -455,7 +455,8 @@ void PayloadMapPanel::onFinished(bool cancelled, int done, double seconds) {
                              .arg(done)
                              .arg(total)
                              .arg(seconds, 0, 'f', 1)
-                       : tr("%1 cells in %2 s").arg(done).arg(seconds, 0, 'f', 1));
+                       : (done == 1 ? tr("1 cell in %1 s") : tr("%1 cells in %2 s").arg(done))
+                             .arg(seconds, 0, 'f', 1));
   emit mapFinished(cancelled);
 }
 
