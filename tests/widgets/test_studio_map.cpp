@@ -2,7 +2,8 @@
 // mapCells + runPayloadMap on the same grid (run here directly), unreachable cells are the
 // ones beyond the arm's reach (closed form: |p| > l1 + l2 = 2 m), its CSV is payload-cli
 // map's, a click on a cell puts the goal where forward kinematics lands the payload point on
-// the cell's centre, Cancel stops a map within a bounded time, and another project cancels it.
+// the cell's centre, Cancel stops a map within a bounded time (and the dock then maps with
+// the direct limit as payload-cli map --limit does), and another project or task cancels it.
 
 #include "StudioTestSupport.hpp"
 
@@ -233,13 +234,35 @@ class StudioMapTest : public QObject {
     QVERIFY(panel->runButton()->isEnabled());
     QVERIFY2(panel->statusText().startsWith(QStringLiteral("Cancelled")), qPrintable(panel->statusText()));
 
-    // The dock runs again: a 2 × 1 map of reachable cells ends with both computed.
+    // The dock runs again: a 2 × 1 map of reachable cells, with the direct limit, ends with
+    // both computed, and its CSV is payload-cli map --limit's but for the wall times.
     panel->setPlanarRange(0.8, 1.2, 0.0, 0.0);
     panel->setCells(2, 1);
+    panel->setThreads(2);
+    panel->setLimitEnabled(true);
     QVERIFY(panel->run());
     QVERIFY(finished.wait(60000 * kTimeFactor));
     QCOMPARE(finished.takeFirst().at(0).toBool(), false);
-    for (const auto& r : panel->results()) QVERIFY(r && r->cell.reachable && r->outcome.found);
+    for (const auto& r : panel->results()) {
+      QVERIFY(r && r->cell.reachable && r->outcome.found && r->hasLimit);
+      // The limit is the arm's capacity: the indirect search cannot exceed it (by more than e).
+      QVERIFY2(r->outcome.mpMax <= r->mpLimit + 0.01, qPrintable(QStringLiteral("%1 > %2").arg(r->outcome.mpMax).arg(r->mpLimit)));
+    }
+    QVERIFY(panel->plot()->toolTipAt(panel->plot()->pixelOfCell(0)).contains(QStringLiteral("mp_limit = ")));
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("limit.csv"));
+    QVERIFY(panel->exportCsv(path));
+    QProcess cli;
+    cli.start(QStringLiteral(PAYLOAD_CLI),
+              {QStringLiteral("map"), kTwoLink, QStringLiteral("--grid"), QStringLiteral("2x1"), QStringLiteral("--x"),
+               QStringLiteral("0.8:1.2"), QStringLiteral("--z"), QStringLiteral("0:0"), QStringLiteral("--limit"),
+               QStringLiteral("--threads"), QStringLiteral("2")});
+    QVERIFY(cli.waitForFinished(60000 * kTimeFactor));
+    QCOMPARE(cli.exitCode(), 0);
+    const auto fromDock = csvWithoutTimes(readAll(path));
+    QCOMPARE(fromDock.size(), size_t(3));
+    QCOMPARE(fromDock[0].back(), std::string("limit_status"));
+    QVERIFY(fromDock == csvWithoutTimes(cli.readAllStandardOutput().toStdString()));
   }
 
   void anotherProjectOrTaskCancelsAMap() {
