@@ -371,6 +371,7 @@ bool PayloadMapPanel::run() {
   runKey_ = mapTaskKey(spec.project, spec.vary);
   cells_.reset();
   results_.assign(static_cast<size_t>(spec.grid.cells()), nullptr);
+  done_ = 0;
   const bool xz = planar_ && planarArmOf(*spec.model)->xz;
   plot_->setGrid(spec.grid, planar_ ? (xz ? tr("x [m]") : tr("u [m]")) : tr("along u [m]"),
                  planar_ ? (xz ? tr("z [m]") : tr("v [m]")) : tr("along v [m]"));
@@ -411,10 +412,10 @@ void PayloadMapPanel::onCells(const MapCellsPtr& cells) {
 
 void PayloadMapPanel::onCell(const MapCellResultPtr& r) {
   if (discard_ || r->cell.index < 0 || r->cell.index >= static_cast<int>(results_.size())) return;
-  results_[static_cast<size_t>(r->cell.index)] = r;
-  int done = 0;
-  for (const auto& p : results_) done += p ? 1 : 0;
-  progress_->setValue(done);
+  auto& slot = results_[static_cast<size_t>(r->cell.index)];
+  if (!slot) ++done_;
+  slot = r;
+  progress_->setValue(done_);
   export_->setEnabled(true);
   const MapCell& c = r->cell;
   if (!c.reachable) return;  // marked by onCells

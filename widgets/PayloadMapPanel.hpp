@@ -101,6 +101,7 @@ class PayloadMapPanel : public QWidget {
   MapRunInfoPtr info_;
   MapCellsPtr cells_;
   std::vector<MapCellResultPtr> results_;
+  int done_ = 0;  // non-null entries of results_
   QString cancelReason_;
 
   QGroupBox* planarBox_;

@@ -34,7 +34,7 @@ struct MapValues {
   double a0 = 0.0, da = 1.0, b0 = 0.0, db = 1.0;  // m
   std::vector<double> colour, contour;             // kg
   std::vector<PayloadMapPlot::Mark> marks;
-  double zMax = 1.0;  // kg, top of the colour bar
+  double zMax = 0.0;  // kg, the largest colour value so far (the colour bar's top; 1 kg while 0)
 
   int index(double a, double b) const {
     const long ix = std::lround((a - a0) / da), iz = std::lround((b - b0) / db);
@@ -55,7 +55,7 @@ class CellRaster : public QwtRasterData {
     const MapValues& m = *values_;
     if (axis == Qt::XAxis) return QwtInterval(m.a0 - 0.5 * m.da, m.a0 + (m.nx - 0.5) * m.da);
     if (axis == Qt::YAxis) return QwtInterval(m.b0 - 0.5 * m.db, m.b0 + (m.nz - 0.5) * m.db);
-    return QwtInterval(0.0, m.zMax);
+    return QwtInterval(0.0, m.zMax > 0 ? m.zMax : 1.0);
   }
 
   double value(double x, double y) const override {
@@ -202,6 +202,7 @@ void PayloadMapPlot::setGrid(const MapGrid& grid, const QString& xTitle, const Q
   m.contour.assign(n, kNaN);
   m.marks.assign(n, Mark::Pending);
   tips_.assign(n, QString());
+  m.zMax = 0.0;
   setAxisTitle(QwtAxis::XBottom, xTitle);
   setAxisTitle(QwtAxis::YLeft, yTitle);
   const QwtInterval ia = spectrogram_->data()->interval(Qt::XAxis), ib = spectrogram_->data()->interval(Qt::YAxis);
@@ -222,7 +223,11 @@ void PayloadMapPlot::setCell(int index, Mark mark, double mp, const QString& too
   m.colour[i] = mark == Mark::Unreachable ? kNaN : mp;
   m.contour[i] = mark == Mark::Pending ? kNaN : (std::isfinite(mp) ? mp : 0.0);
   tips_[i] = toolTip;
-  updateScales();
+  // A cell's value is set once per run: the largest so far only grows.
+  if (std::isfinite(m.colour[i]) && m.colour[i] > m.zMax) {
+    m.zMax = m.colour[i];
+    updateScales();
+  }
   scheduleReplot();
 }
 
@@ -262,7 +267,7 @@ QString PayloadMapPlot::toolTipAt(const QPoint& pixel) const {
   return cell < 0 ? QString() : tips_[static_cast<size_t>(cell)];
 }
 
-double PayloadMapPlot::colourMax() const { return values_->zMax; }
+double PayloadMapPlot::colourMax() const { return values_->zMax > 0 ? values_->zMax : 1.0; }
 
 bool PayloadMapPlot::eventFilter(QObject* watched, QEvent* event) {
   if (watched == canvas() && event->type() == QEvent::ToolTip) {
@@ -279,13 +284,9 @@ bool PayloadMapPlot::eventFilter(QObject* watched, QEvent* event) {
 
 void PayloadMapPlot::updateScales() {
   // The colour bar from 0 kg to the largest mp_max so far (1 kg before any).
-  MapValues& m = *values_;
-  double top = 0.0;
-  for (double v : m.colour)
-    if (std::isfinite(v)) top = std::max(top, v);
-  m.zMax = top > 0 ? top : 1.0;
-  axisWidget(QwtAxis::YRight)->setColorMap(QwtInterval(0.0, m.zMax), payloadColours());
-  setAxisScale(QwtAxis::YRight, 0.0, m.zMax);
+  const double top = values_->zMax > 0 ? values_->zMax : 1.0;
+  axisWidget(QwtAxis::YRight)->setColorMap(QwtInterval(0.0, top), payloadColours());
+  setAxisScale(QwtAxis::YRight, 0.0, top);
 }
 
 void PayloadMapPlot::scheduleReplot() {
