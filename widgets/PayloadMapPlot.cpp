@@ -15,6 +15,7 @@
 #include <QEvent>
 #include <QHelpEvent>
 #include <QPainter>
+#include <QPolygonF>
 #include <QTimer>
 #include <QToolTip>
 
@@ -95,6 +96,14 @@ QwtLinearColorMap* payloadColours() {
 class MapSpectrogram : public QwtPlotSpectrogram {
  public:
   explicit MapSpectrogram(const std::shared_ptr<MapValues>& values) : contour_(values, true) {}
+
+  // The line segments (pairs of points, m) at `level` over the grid on a raster of n × n.
+  QPolygonF segments(double level, int n) const {
+    const QwtInterval a = contour_.interval(Qt::XAxis), b = contour_.interval(Qt::YAxis);
+    const QRectF rect(a.minValue(), b.minValue(), a.width(), b.width());
+    const auto lines = contour_.contourLines(rect, QSize(n, n), {level}, QwtRasterData::IgnoreAllVerticesOnLevel);
+    return lines.value(level);
+  }
 
  protected:
   QwtRasterData::ContourLines renderContourLines(const QRectF& rect, const QSize& raster) const override {
@@ -265,6 +274,10 @@ QPoint PayloadMapPlot::pixelOfCell(int index) const {
 QString PayloadMapPlot::toolTipAt(const QPoint& pixel) const {
   const int cell = cellAtPixel(pixel);
   return cell < 0 ? QString() : tips_[static_cast<size_t>(cell)];
+}
+
+QPolygonF PayloadMapPlot::contourSegments(int raster) const {
+  return contour_ > 0 ? spectrogram_->segments(contour_, raster) : QPolygonF();
 }
 
 double PayloadMapPlot::colourMax() const { return values_->zMax > 0 ? values_->zMax : 1.0; }

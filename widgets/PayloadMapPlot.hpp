@@ -12,6 +12,7 @@
 
 #include <qwt_plot.h>
 
+#include <QPolygonF>
 #include <QString>
 
 #include <memory>
@@ -55,6 +56,9 @@ class PayloadMapPlot : public QwtPlot {
   int cellAtPixel(const QPoint& pixel) const;
   QPoint pixelOfCell(int index) const;  // canvas coordinates of the cell's centre
   QString toolTipAt(const QPoint& pixel) const;
+  // The contour line as segments (pairs of points, m) computed on a raster × raster grid
+  // over the map, as the plot draws it (there on the canvas's pixels); empty with no level.
+  QPolygonF contourSegments(int raster = 200) const;
   // The colour bar's range (kg).
   double colourMax() const;
   void replotNow();

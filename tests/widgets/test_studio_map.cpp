@@ -160,6 +160,22 @@ class StudioMapTest : public QObject {
     for (const auto& o : core) top = std::max(top, o.found ? o.mpMax : 0.0);
     QCOMPARE(plot->colourMax(), top);
     QCOMPARE(plot->contourLevel(), 10.0);
+    // The 10 kg line crosses the row z = −0.5 m between the cells x = 0.5 and 1.5 m where the
+    // linear interpolation of their mp_max is 10 kg (the bilinear surface is linear there, and
+    // constant in z from there to the map's edge at z = −0.75 m).
+    const double crossing = 0.5 + (core[0].mpMax - 10.0) / (core[0].mpMax - core[1].mpMax);  // m
+    const QPolygonF segments = plot->contourSegments(400);
+    QVERIFY(!segments.isEmpty());
+    double nearest = 1e9;
+    for (const QPointF& p : segments)
+      if (p.y() <= -0.5 + 1e-9) nearest = std::min(nearest, std::abs(p.x() - crossing));
+    QVERIFY2(nearest < 0.01, qPrintable(QStringLiteral("crossing at %1 m, nearest contour point %2 m off")
+                                            .arg(crossing)
+                                            .arg(nearest)));
+    // The column x = 0.5 m carries more than 10 kg in every row, x = 1.5 m less: the whole line
+    // runs between them.
+    for (int iz = 0; iz < 3; ++iz) QVERIFY(core[3 * iz].mpMax > 10.0 && core[3 * iz + 1].mpMax < 10.0);
+    for (const QPointF& p : segments) QVERIFY(p.x() > 0.5 && p.x() < 1.5);
 
     // The tooltip of a cell names its position, mp_max and how its search ended.
     QElapsedTimer paint;
