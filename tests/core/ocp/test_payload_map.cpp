@@ -85,6 +85,7 @@ TEST(PayloadMap, TwoLinkThreeByThreeEqualsTheSearchRunByHandOnEachCell) {
     if (std::hypot(x, z) > 2.0) {
       EXPECT_FALSE(c.reachable) << c.index;
       EXPECT_FALSE(o.found);
+      EXPECT_TRUE(o.searchEnd.empty());
       EXPECT_EQ(o.solves, 0);
       continue;
     }
@@ -100,6 +101,8 @@ TEST(PayloadMap, TwoLinkThreeByThreeEqualsTheSearchRunByHandOnEachCell) {
     EXPECT_EQ(o.found, r.found) << c.index;
     EXPECT_EQ(o.mpMax, r.mpMax) << c.index;  // bit for bit
     EXPECT_EQ(o.status, r.status) << c.index;
+    EXPECT_EQ(o.searchEnd, r.searchEnd) << c.index;
+    EXPECT_FALSE(o.searchEnd.empty()) << c.index;  // a found payload says how its search ended
     EXPECT_EQ(o.solves, r.solves) << c.index;
     EXPECT_EQ(o.status, "found") << c.index;
     ++solved;
