@@ -35,6 +35,7 @@ struct SweepArguments {
   bool json = false;
   Shard shard;           // --shard K/N: only the points i with i mod N = K
   bool noTimes = false;  // --no-times: no wall times in the output
+  bool directSeed = true;  // --no-direct-seed: the indirect method's own starts only
 };
 
 // Splits at top-level commas, so a JSON array value ([30,-90]) stays whole.
@@ -92,18 +93,22 @@ SweepArguments parse(const Arguments& args) {
       out.shard = parseShard(value("--shard"));
     else if (a == "--no-times")
       out.noTimes = true;
+    else if (a == "--no-direct-seed")
+      out.directSeed = false;
     else if (a == "-h" || a == "--help") {
       std::printf(
           "Usage: payload-cli sweep PROJECT --param KEY --values V1,V2,... [--costates paper,exact]\n"
           "                         [--set KEY=VALUE]... [--threads N] [--limit] [--intervals N]\n"
-          "                         [--csv FILE] [--json] [--shard K/N] [--no-times]\n"
+          "                         [--csv FILE] [--json] [--shard K/N] [--no-times] [--no-direct-seed]\n"
           "  mp_max (the paper's search) for each VALUE of project key KEY (a --set path, e.g.\n"
           "  weights.W2, weights.R, task.tf), each formulation; points are independent and run on\n"
           "  --threads threads (default: all cores), with results identical to --threads 1\n"
           "  --limit  also the direct limit mp_limit per value (slow; see payload-cli limit)\n"
           "  points: value by value, each value's formulations in --costates order (index 0, 1, ...)\n"
           "  --shard K/N  only the points i with i mod N = K, with what payload-cli merge needs\n"
-          "  --no-times   leave the wall times out (time_s empty or null), for byte-wise comparisons\n");
+          "  --no-times   leave the wall times out (time_s empty or null), for byte-wise comparisons\n"
+          "  --no-direct-seed  failed attempts are not retried from the direct-seeded start (as in\n"
+          "               payload-cli maxpayload --no-direct-seed)\n");
       throw UsageError("");
     } else if (!a.empty() && a[0] == '-')
       throw UsageError("unknown option '" + a + "'");
@@ -142,6 +147,7 @@ int body(const SweepArguments& a) {
       job.label = a.param + "=" + v;
       job.problem = l.problem;
       job.search = payloadSearchOptionsFrom(l.project.solver);
+      job.directSeed = a.directSeed;
       job.limit = a.limit && f == 0;  // the limit does not depend on the formulation
       job.limitOptions.intervals = a.intervals;
       job.limitOptions.timeCap = l.project.solver.searchTimeCap;

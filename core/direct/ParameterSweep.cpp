@@ -1,5 +1,6 @@
 #include "core/direct/ParameterSweep.hpp"
 
+#include "core/direct/DirectSeed.hpp"
 #include "core/io/Project.hpp"
 #include "core/ocp/OcpResult.hpp"
 
@@ -29,6 +30,7 @@ std::vector<SweepOutcome> runSweep(const std::vector<SweepJob>& jobs, int thread
         if (runsAtOnce > 1) search.solve.threads = 1;
         search.onAccepted = nullptr;
         search.onTried = nullptr;
+        if (job.directSeed && !search.solve.seed) useDirectSeed(search.solve);
         const PayloadSearchResult r = findMaxPayload(job.problem, search);
         SweepOutcome& o = out[static_cast<size_t>(i)];
         o.found = r.found;

@@ -27,6 +27,9 @@ struct SweepJob {
   std::string label;  // e.g. "weights.W2=0.05 costates=paper"
   OptimalControlProblem problem;
   PayloadSearchOptions search;
+  // The search's failed attempts retried from the direct-seeded start (DirectSeed.hpp), as
+  // payload-cli maxpayload does; each point has a seed provider of its own.
+  bool directSeed = true;
   bool limit = false;  // also the direct limit, warm-started from the search's final solution
   LimitOptions limitOptions;
 };
