@@ -4,6 +4,7 @@
 #include "app/cli/LimitViolationsJson.hpp"
 
 #include "core/direct/DirectLimit.hpp"
+#include "core/direct/LimitReplay.hpp"
 #include "core/direct/LimitTrajectory.hpp"
 #include "core/direct/ParameterSweep.hpp"
 #include "core/io/AtomicFile.hpp"
@@ -14,7 +15,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -34,6 +37,10 @@ struct LimitArguments {
   int intervals = 20;
   bool warm = true;
   bool json = false;
+  bool ipoptTiming = false;
+  bool warmMultipliers = true;
+  int replayRefinements = 2;
+  double regularisation = 0.1;  // of the tolerance (LimitOptions::torqueRegularisation)
 };
 
 LimitArguments parse(const Arguments& args) {
@@ -60,18 +67,38 @@ LimitArguments parse(const Arguments& args) {
       out.warm = false;
     else if (a == "--intervals")
       out.intervals = wholeNumber("--intervals", value("--intervals"), 2, 5000);
+    else if (a == "--ipopt-timing")
+      out.ipoptTiming = true;
+    else if (a == "--no-warm-multipliers")
+      out.warmMultipliers = false;
+    else if (a == "--replay-refinements")
+      out.replayRefinements = wholeNumber("--replay-refinements", value("--replay-refinements"), 0, 10);
+    else if (a == "--regularisation") {
+      const std::string v = value("--regularisation");
+      char* end = nullptr;
+      out.regularisation = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(out.regularisation >= 0.0) || out.regularisation > 1.0)
+        throw UsageError("--regularisation needs a number from 0 to 1 (got '" + v + "')");
+    }
     else if (a == "-h" || a == "--help") {
       std::printf(
           "Usage: payload-cli limit PROJECT [--set KEY=VALUE]... [--intervals N] [--no-warm] [--csv FILE]\n"
           "                         [--trajectory-csv FILE] [--samples N] [--json]\n"
           "  the arm's true maximum payload for the task by direct transcription (Hermite-Simpson, IPOPT),\n"
-          "  mesh doubled from N intervals (default 20) until mp_limit moves by less than\n"
-          "  max(e/2, 0.1 %% of mp_limit), e = solver.payloadAccuracy\n"
+          "  from N uniform intervals (default 20), the intervals whose error estimate exceeds their share\n"
+          "  halved, until mp_limit moves by less than tol = max(e/2, 0.1 %% of mp_limit) between meshes\n"
+          "  and the error estimate is below tol, e = solver.payloadAccuracy (docs/solvers.md)\n"
           "  --set KEY=VALUE  override a project key (as for solve)\n"
           "  --no-warm        start from an inverse-dynamics guess, not the indirect solution\n"
           "  --csv FILE       t, q, qd, U at the collocation points of the finest mesh\n"
           "  --trajectory-csv FILE  the trajectory at mp_limit in the CSV format of solve --csv (t, q,\n"
           "                   qd, u, Uplus, Uminus, lambda, x y z) on N uniform samples (--samples, default 201)\n"
+          "                   and, of every mesh interval, its node, quarter points and midpoint\n"
+          "  --replay-refinements N  at most N meshes refined where the open-loop replay of the torques\n"
+          "                   departs by more than 0.01 rad or rad/s (default 2; 0: none)\n"
+          "  --regularisation F  the effort term subtracted from mp, as a fraction of tol (default 0.1; 0: none)\n"
+          "  --no-warm-multipliers  finer meshes start from the primal solution only, not its multipliers\n"
+          "  --ipopt-timing   IPOPT's timing statistics of every mesh on stdout\n"
           "  --json           one JSON object on stdout\n");
       throw UsageError("");
     } else if (!a.empty() && a[0] == '-')
@@ -110,6 +137,10 @@ int body(const LimitArguments& a) {
   options.intervals = a.intervals;
   options.refineTol = 0.5 * l.project.solver.payloadAccuracy;  // kg: half of e
   options.timeCap = l.project.solver.searchTimeCap;
+  options.replayRefinements = a.replayRefinements;
+  options.torqueRegularisation = a.regularisation;
+  options.timingStatistics = a.ipoptTiming;
+  options.warmMultipliers = a.warmMultipliers;
   int lastMesh = 0;
   options.progress = [&](const direct::LimitProgress& p) {
     if (p.intervals != lastMesh) {
@@ -137,10 +168,13 @@ int body(const LimitArguments& a) {
     std::fprintf(stderr, "wrote %s (%d points)\n", a.pointsCsv.c_str(), r.meshPoints);
   }
   if (!a.trajectoryCsv.empty() && r.intervals > 0) {
-    const Trajectory tr = direct::sampleLimitTrajectory(l.problem, r, a.samples);
+    const Trajectory tr = direct::sampleLimitTrajectory(l.problem, r, direct::limitSampleTimes(r, a.samples));
     writeFileAtomically(a.trajectoryCsv, trajectoryCsv(tr, l.problem.model.get()));
-    std::fprintf(stderr, "wrote %s (%d samples)\n", a.trajectoryCsv.c_str(), a.samples);
+    std::fprintf(stderr, "wrote %s (%d samples)\n", a.trajectoryCsv.c_str(), static_cast<int>(tr.t.size()));
   }
+  // The motion's torques open loop through the dynamics (core/direct/LimitReplay).
+  const direct::LimitReplayResult replay =
+      r.intervals > 0 ? direct::replayLimit(l.problem, r) : direct::LimitReplayResult{};
   if (a.json) {
     json meshes = json::array();
     for (const auto& m : r.meshes)
@@ -149,7 +183,14 @@ int body(const LimitArguments& a) {
                         {"iterations", m.iterations},
                         {"time_s", m.time_s},
                         {"largest_defect", m.largestDefect},
-                        {"status", m.status}});
+                        {"status", m.status},
+                        {"error_estimate_kg", std::isfinite(m.errorEstimate) ? json(m.errorEstimate) : json(nullptr)},
+                        {"regularisation_kg", m.regularisation},
+                        {"smallest_interval_s", m.smallestInterval},
+                        {"largest_interval_s", m.largestInterval},
+                        {"replay_deviation",
+                         std::isfinite(m.replayDeviation) ? json(m.replayDeviation) : json(nullptr)},
+                        {"refined_on", m.refinedOn}});
     json j = {{"status", r.status},
               {"message", r.message},
               {"mp_limit", r.intervals > 0 ? json(r.mpLimit) : json(nullptr)},
@@ -162,6 +203,17 @@ int body(const LimitArguments& a) {
               {"warm_start", haveWarm ? "indirect" : "inverse-dynamics"},
               {"meshes", meshes}};
     if (haveWarm) j["indirect_mp_max"] = mpMax;
+    j["error_estimate_kg"] = std::isfinite(r.errorEstimate) ? json(r.errorEstimate) : json(nullptr);
+    j["replay_refinements"] = r.replayRefinements;
+    auto finite = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+    j["replay"] = {{"ok", replay.ok},
+                   {"message", replay.message},
+                   {"max_deviation_q_rad", finite(replay.maxDeviationQ)},
+                   {"max_deviation_qd_rad_s", finite(replay.maxDeviationQd)},
+                   {"terminal_max_abs", finite(replay.terminalMaxAbs)},
+                   {"points", replay.checkedPoints},
+                   {"steps", replay.steps},
+                   {"torque", "piecewise quadratic through U_k, U_k+1/2, U_k+1 (Hermite-Simpson), not clipped"}};
     // At the collocation points, where the transcription enforces its bounds.
     if (r.intervals > 0) addLimitViolations(j, limitViolations(*l.problem.model, r.q, r.qd, r.U), l.problem.constraints);
     std::printf("%s\n", j.dump().c_str());
@@ -171,8 +223,16 @@ int body(const LimitArguments& a) {
     std::printf("mesh: %d intervals (%d points)\niterations: %d\ntime: %.3f s\n", r.intervals, r.meshPoints,
                 r.iterations, r.time_s);
     for (const auto& m : r.meshes)
-      std::printf("  N = %4d: mp = %.6f kg, %d iterations, %.2f s, %s\n", m.intervals, m.mp, m.iterations,
-                  m.time_s, m.status.c_str());
+      std::printf("  N = %4d: mp = %.6f kg, %d iterations, %.2f s, %s, error estimate %.3g kg%s%s\n", m.intervals,
+                  m.mp, m.iterations, m.time_s, m.status.c_str(), m.errorEstimate,
+                  m.refinedOn.empty() ? "" : ", refined on ", m.refinedOn.c_str());
+    if (r.intervals > 0) {
+      if (replay.ok)
+        std::printf("open-loop replay: max deviation %.3g rad, %.3g rad/s; at tf %.3g\n", replay.maxDeviationQ,
+                    replay.maxDeviationQd, replay.terminalMaxAbs);
+      else
+        std::printf("open-loop replay: %s\n", replay.message.c_str());
+    }
     if (r.intervals > 0) printLimitViolations(limitViolations(*l.problem.model, r.q, r.qd, r.U));
   }
   return r.ok ? 0 : 1;

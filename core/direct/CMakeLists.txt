@@ -5,8 +5,11 @@ target_sources(payload_core PRIVATE
   DirectLimit.cpp
   DirectSeed.cpp
   HermiteSimpsonNlp.cpp
+  HsInterpolant.cpp
   IpoptSolve.cpp
+  LimitReplay.cpp
   LimitTrajectory.cpp
+  MeshRefinement.cpp
   ParameterSweep.cpp
   SearchEnd.cpp
 )

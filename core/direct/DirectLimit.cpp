@@ -4,12 +4,17 @@
 
 #include "core/direct/HermiteSimpsonNlp.hpp"
 #include "core/direct/IpoptSolve.hpp"
+#include "core/direct/LimitReplay.hpp"
+#include "core/direct/LimitTrajectory.hpp"
+#include "core/direct/MeshRefinement.hpp"
 #include "core/ocp/OcpResult.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
+#include <vector>
 
 namespace payload::direct {
 
@@ -92,11 +97,24 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
     result.time_s = seconds(start);
     return result;
   }
+  const std::shared_ptr<const RobotModel> model = limitModel(problem);
 
-  WarmStart current = warm ? *warm : inverseDynamicsGuess(problem, 0.0);
-  int intervals = options.intervals;
+  // The first mesh: uniform, from the warm start (or the inverse-dynamics path).
+  Eigen::VectorXd nodes = Eigen::VectorXd::LinSpaced(options.intervals + 1, 0.0, problem.tf);  // s
+  Eigen::MatrixXd guess;
+  {
+    const WarmStart first = warm ? *warm : inverseDynamicsGuess(problem, 0.0);
+    guess = guessAtPoints(first, n, options.intervals, problem.tf);
+  }
+  double mpGuess = warm ? warm->mp : 0.0;
+  NlpMultipliers multipliers;
   double previous = NAN;
-  for (int refinement = 0; refinement <= options.maxRefinements; ++refinement) {
+  double lastReplay = INFINITY;  // rad or rad/s
+  bool converged = false;      // the error refinement's criterion met
+  LimitResult acceptedBeforeReplay;  // the converged result, kept if a replay mesh fails
+  const int maxMeshes = options.maxRefinements + 1 + std::max(0, options.replayRefinements);
+  for (int meshIndex = 0; meshIndex < maxMeshes; ++meshIndex) {
+    const int intervals = static_cast<int>(nodes.size()) - 1;
     const double left = options.timeCap - seconds(start);
     if (left <= 0.0) {
       result.status = "time_cap";
@@ -105,13 +123,19 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
     }
     const auto meshStart = Clock::now();
     Ipopt::SmartPtr<HermiteSimpsonNlp> nlp = new HermiteSimpsonNlp(
-        problem, intervals, guessAtPoints(current, n, intervals, problem.tf), current.mp, options.cancel,
+        problem, nodes, guess, mpGuess, options.cancel,
         [&](int iteration, double mp) {
           if (options.progress) options.progress(LimitProgress{intervals, iteration, mp});
         },
         options.exactHessian);
-    const Ipopt::ApplicationReturnStatus status =
-        solveWithIpopt(nlp, IpoptSettings{options.tol, options.maxIterations, left, options.exactHessian});
+    if (options.warmMultipliers && !multipliers.empty()) nlp->setStartMultipliers(multipliers);
+    if (options.torqueRegularisation > 0.0) {
+      const double tolGuess = std::max(options.refineTol, options.refineRelTol * std::abs(mpGuess));  // kg
+      nlp->setTorqueRegularisation(options.torqueRegularisation * tolGuess / (n * problem.tf));  // kg/s
+    }
+    IpoptSettings settings{options.tol, options.maxIterations, left, options.exactHessian};
+    settings.timingStatistics = options.timingStatistics;
+    const Ipopt::ApplicationReturnStatus status = solveWithIpopt(nlp, settings);
     MeshSolve mesh;
     mesh.intervals = intervals;
     mesh.mp = nlp->solutionMp();
@@ -119,12 +143,28 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
     mesh.time_s = seconds(meshStart);
     mesh.largestDefect = nlp->largestDefect();
     mesh.status = ipoptStatusName(status);
-    result.meshes.push_back(mesh);
+    mesh.regularisation = nlp->torqueRegularisationValue();
+    {
+      const Eigen::VectorXd widths = nodes.tail(intervals) - nodes.head(intervals);
+      mesh.smallestInterval = widths.minCoeff();
+      mesh.largestInterval = widths.maxCoeff();
+    }
     result.iterations += mesh.iterations;
     const bool solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
     if (!solved) {
+      result.meshes.push_back(mesh);
       const bool cancelled = status == Ipopt::User_Requested_Stop ||
                              (options.cancel && options.cancel->load(std::memory_order_relaxed));
+      if (converged && !cancelled) {  // a replay mesh failed: the converged mesh stands
+        const int iterations = result.iterations;
+        std::vector<MeshSolve> meshes = result.meshes;
+        result = acceptedBeforeReplay;
+        result.iterations = iterations;
+        result.meshes = meshes;
+        result.message += "; the replay mesh of " + std::to_string(intervals) + " intervals: " + mesh.status;
+        break;
+      }
+      result.ok = false;
       result.status = cancelled                                    ? "cancelled"
                       : status == Ipopt::Maximum_CpuTime_Exceeded ? "time_cap"
                       : result.intervals > 0                      ? "not_converged"
@@ -137,27 +177,125 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
     result.mpLimit = mesh.mp;
     result.intervals = intervals;
     result.meshPoints = 2 * intervals + 1;
-    result.t = Eigen::VectorXd::LinSpaced(result.meshPoints, 0.0, problem.tf);
+    result.t = nlp->pointTimes();
     result.q = z.topRows(n);
     result.qd = z.middleRows(n, n);
     result.U = z.bottomRows(n);
     result.lambda = -nlp->simpsonMultipliers();
-    current = WarmStart{result.t, result.q, result.qd, result.U, mesh.mp};
-    const double refineTol = std::max(options.refineTol, options.refineRelTol * std::abs(mesh.mp));  // kg
-    if (!std::isnan(previous) && std::abs(mesh.mp - previous) < refineTol) {
-      result.ok = true;
-      result.status = "converged";
-      result.message = "mesh of " + std::to_string(intervals) + " intervals within " +
-                       std::to_string(refineTol) + " kg of the previous one";
+    multipliers = nlp->solutionMultipliers();
+    const HsInterpolant motion = limitMotion(problem, result);
+    const Eigen::VectorXd eps = payloadErrorPerInterval(*model, mesh.mp, motion, result.lambda);  // kg
+    mesh.errorEstimate = eps.sum();
+    result.errorEstimate = mesh.errorEstimate;
+    const double tol = std::max(options.refineTol, options.refineRelTol * std::abs(mesh.mp));  // kg
+    char text[200];
+    std::vector<bool> split(static_cast<size_t>(intervals), false);
+    if (!converged) {
+      const bool steady = !std::isnan(previous) && std::abs(mesh.mp - previous) < tol;
+      previous = mesh.mp;
+      if (steady && mesh.errorEstimate < tol) {
+        converged = true;
+        result.ok = true;
+        result.status = "converged";
+        std::snprintf(text, sizeof text,
+                      "mesh of %d intervals within %.3g kg of the previous one, error estimate %.3g kg", intervals,
+                      tol, mesh.errorEstimate);
+        result.message = text;
+        acceptedBeforeReplay = result;
+        acceptedBeforeReplay.meshes.push_back(mesh);
+      } else {
+        // Equidistribution: every interval above its share of the tolerance is halved; when
+        // the estimate is met but mp still moved, the worst tenth.
+        const double share = tol / (2.0 * intervals);
+        int count = 0;
+        for (int k = 0; k < intervals; ++k) count += (split[static_cast<size_t>(k)] = eps(k) > share) ? 1 : 0;
+        if (count == 0) {
+          std::vector<int> order(static_cast<size_t>(intervals));
+          for (int k = 0; k < intervals; ++k) order[static_cast<size_t>(k)] = k;
+          std::sort(order.begin(), order.end(), [&](int a, int b) { return eps(a) > eps(b); });
+          for (int r = 0; r < std::max(1, intervals / 10); ++r) split[static_cast<size_t>(order[r])] = true;
+        }
+        mesh.refinedOn = "error";
+        if (meshIndex >= options.maxRefinements) {
+          result.meshes.push_back(mesh);
+          result.status = "not_converged";
+          result.message = "mesh refinement cap reached at " + std::to_string(intervals) + " intervals";
+          break;
+        }
+      }
+    }
+    if (converged) {
+      if (meshIndex > 0 && result.replayRefinements >= options.replayRefinements) {
+        result.meshes.push_back(mesh);
+        break;
+      }
+      // The replay: refine where the motion departs.
+      LimitReplayOptions ro;
+      ro.local = true;
+      ro.cancel = options.cancel;
+      const LimitReplayResult replay = replayLimit(problem, result, ro);
+      mesh.replayDeviation = replay.ok ? replay.maxDeviation() : INFINITY;
+      result.replayDeviation = mesh.replayDeviation;
+      // Stop when within replayTol, at the cap, or when the last replay mesh did not bring the
+      // departure down (an unstable arm amplifies any residual open loop: a finer mesh then
+      // does not help).
+      const bool improved = !(mesh.replayDeviation >= lastReplay);
+      lastReplay = std::min(lastReplay, mesh.replayDeviation);
+      if (!improved) {  // the mesh before replays better: it stands
+        const int iterations = result.iterations;
+        std::vector<MeshSolve> meshes = result.meshes;
+        meshes.push_back(mesh);
+        result = acceptedBeforeReplay;
+        result.iterations = iterations;
+        result.meshes = meshes;
+        std::snprintf(text, sizeof text, "; the replay mesh of %d intervals replays no better (%.3g): %d intervals kept",
+                      intervals, mesh.replayDeviation, result.intervals);
+        result.message += text;
+        break;
+      }
+      acceptedBeforeReplay = result;
+      acceptedBeforeReplay.meshes.push_back(mesh);
+      if (result.replayRefinements >= options.replayRefinements || !(mesh.replayDeviation > options.replayTol) ||
+          replay.localDeviation.size() != intervals) {
+        result.meshes.push_back(mesh);
+        if (result.replayRefinements > 0) {
+          std::snprintf(text, sizeof text, "; open-loop replay within %.3g after %d replay mesh(es)",
+                        mesh.replayDeviation, result.replayRefinements);
+          result.message += text;
+        }
+        break;
+      }
+      const double worst = replay.localDeviation.maxCoeff();
+      for (int k = 0; k < intervals; ++k)
+        split[static_cast<size_t>(k)] = replay.localDeviation(k) >= 0.1 * worst || !std::isfinite(worst);
+      mesh.refinedOn = "replay";
+      ++result.replayRefinements;
+    }
+    result.meshes.push_back(mesh);
+    if (converged) acceptedBeforeReplay.meshes = result.meshes;
+    const Eigen::VectorXd finer = splitIntervals(nodes, split);
+    if (finer.size() - 1 > options.maxIntervals) {
+      if (!converged) {
+        result.status = "not_converged";
+        result.message = "mesh refinement cap reached at " + std::to_string(intervals) + " intervals (next " +
+                         std::to_string(finer.size() - 1) + ")";
+      } else {
+        result.message += "; the replay mesh would exceed the interval cap";
+      }
       break;
     }
-    previous = mesh.mp;
-    if (refinement == options.maxRefinements || 2 * intervals > options.maxIntervals) {
-      result.status = "not_converged";
-      result.message = "mesh refinement cap reached at " + std::to_string(intervals) + " intervals";
-      break;
-    }
-    intervals *= 2;
+    guess = pointsOnMesh(motion, finer);
+    mpGuess = mesh.mp;
+    // The multipliers are carried only from a mesh whose error estimate is below 15 % of its
+    // mp_limit: a coarser solution's active set is not the fine problem's, and its duals can
+    // steer IPOPT to another local maximum (the Panda: 19.75 kg instead of 20.20 from 40
+    // intervals with an estimate of 4.6 kg, 23 %), where its primal values alone do not; the
+    // PUMA's 20 intervals (estimate 11 %) cut the next mesh's iterations from 240 to 39.
+    if (!multipliers.empty() && mesh.errorEstimate < 0.15 * std::abs(mesh.mp))
+      multipliers = transferMultipliers(multipliers, nodes, finer, n);
+    else
+      multipliers = NlpMultipliers{};
+    nodes = finer;
   }
   result.time_s = seconds(start);
   return result;

@@ -3,16 +3,23 @@
 // The arm's true payload capacity for a task, by a direct method: maximise mp over every
 // trajectory that obeys the dynamics (Eq. 3–6), the boundary conditions (Eq. 25) and the
 // speed-dependent motor bounds U− ≤ U ≤ U+ (Eq. 11, 24), with mp a decision variable.
-// Hermite–Simpson collocation on a uniform mesh, solved by IPOPT (exact sparse constraint
-// Jacobian, limited-memory quasi-Newton Hessian); the mesh is doubled until mp_limit moves
-// by less than the refinement tolerance. No penalty choice of the indirect method can carry
-// more (up to the discretisation): this is the capacity it should be measured against.
+// Hermite–Simpson collocation, solved by IPOPT (exact sparse constraint Jacobian and
+// Lagrangian Hessian). The first mesh is uniform; after each solve the local error of every
+// interval is estimated as a payload error (MeshRefinement.hpp: the dynamics residual between
+// the collocation points, weighted by the costate estimate), the intervals above their share
+// of the tolerance are halved, and the finer mesh starts from the coarser one's solution and
+// multipliers (IPOPT's warm start). The refinement stops when both mp_limit's change between
+// meshes and the error estimate are below the tolerance. Optionally the motion is then
+// replayed open loop (LimitReplay.hpp) and the mesh refined where the replay departs. No
+// penalty choice of the indirect method can carry more (up to the discretisation): this is
+// the capacity it should be measured against.
 
 #include "core/ocp/OptimalControlProblem.hpp"
 
 #include <Eigen/Core>
 
 #include <atomic>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -46,15 +53,30 @@ struct LimitProgress {
 };
 
 struct LimitOptions {
-  int intervals = 20;        // first mesh (N intervals, 2N+1 collocation points)
+  int intervals = 20;        // first mesh (N uniform intervals, 2N+1 collocation points)
   int maxIntervals = 640;    // refinement stops here
-  int maxRefinements = 6;    // mesh doublings
+  int maxRefinements = 6;    // refined meshes after the first (0: the first mesh only)
   // The refinement stops when two successive meshes differ by less than
-  // max(refineTol, refineRelTol·mp_limit): the difference estimates the coarser mesh's
-  // discretisation error, so the finer one is within it. payload-cli limit sets refineTol to
-  // half the search's accuracy e (the limit is then at least as accurate as mp_max).
+  // tol = max(refineTol, refineRelTol·mp_limit) and the finer mesh's payload error estimate
+  // Σ ε_k is below tol too; until then the intervals with ε_k > tol/(2N) are halved.
+  // payload-cli limit sets refineTol to half the search's accuracy e (the limit is then at
+  // least as accurate as mp_max).
   double refineTol = 5e-3;     // kg
   double refineRelTol = 1e-3;  // of mp_limit (0.1 %: heavy arms)
+  // After convergence: while the open-loop replay of the motion departs from it by more than
+  // replayTol (rad or rad/s), the intervals where the local replay departs most are halved
+  // and the NLP solved again, at most replayRefinements times. 0: no replay.
+  int replayRefinements = 0;
+  double replayTol = 1e-2;  // rad, rad/s
+  // Each finer mesh starts from the previous solution's primal and dual values (IPOPT's
+  // warm_start_init_point); false: primal values only.
+  bool warmMultipliers = true;
+  // The regularisation ε ∫ Σ (U_i/K1_i)² dt subtracted from mp (HermiteSimpsonNlp.hpp), as
+  // a fraction of the tolerance: ε = torqueRegularisation · tol / (n·tf) (kg/s), so the term
+  // is at most torqueRegularisation · tol · max (U/K1)². 0: none.
+  double torqueRegularisation = 0.0;
+  // IPOPT's timing statistics of every mesh on stdout (print_timing_statistics).
+  bool timingStatistics = false;
   int maxIterations = 3000;    // IPOPT iterations per mesh
   // IPOPT's tol (its scaled KKT error; the defects are held to 1e-9 apart from it). 1e-8
   // moved mp_limit by less than 1e-4 kg on the shipped arms and took up to 30× the
@@ -73,6 +95,11 @@ struct MeshSolve {
   double time_s = 0.0;
   double largestDefect = 0.0;
   std::string status;  // IPOPT's return, e.g. "solved", "acceptable"
+  double errorEstimate = NAN;  // kg, Σ ε_k on this mesh (NaN: not solved)
+  double regularisation = 0.0;  // kg, ε ∫ Σ (U/K1)² dt at the solution
+  double smallestInterval = 0.0, largestInterval = 0.0;  // s
+  double replayDeviation = NAN;  // rad or rad/s, when the replay ran on this mesh
+  std::string refinedOn;         // why the next mesh was made: "error", "replay", or empty
 };
 
 struct LimitResult {
@@ -84,14 +111,18 @@ struct LimitResult {
   int meshPoints = 0;    // its collocation points, 2N+1
   int iterations = 0;    // IPOPT iterations over all meshes
   double time_s = 0.0;   // s, wall
+  double errorEstimate = NAN;  // kg, Σ ε_k on the finest mesh solved
+  int replayRefinements = 0;   // meshes made on the replay
+  double replayDeviation = NAN;  // rad or rad/s, the last replay's (NaN: no replay ran)
   std::vector<MeshSolve> meshes;
-  // The trajectory at the limit, at the collocation points t_j = j·tf/(2N).
+  // The trajectory at the limit, at the collocation points t_2k = t_k (nodes), t_2k+1 =
+  // t_k + h_k/2.
   Eigen::VectorXd t;   // s
   Eigen::MatrixXd q;   // n × (2N+1), rad
   Eigen::MatrixXd qd;  // rad/s
   Eigen::MatrixXd U;   // N·m
   // Costate estimate of the direct problem (cost −mp) at the interval midpoints
-  // t_k + h/2, k = 0 … N−1: λ = [λ1; λ2] = −ν, ν IPOPT's multipliers of the Simpson defects
+  // t_k + h_k/2, k = 0 … N−1: λ = [λ1; λ2] = −ν, ν IPOPT's multipliers of the Simpson defects
   // (2n × N; kg per rad and kg per rad/s). NaN when IPOPT gave none.
   Eigen::MatrixXd lambda;
 };

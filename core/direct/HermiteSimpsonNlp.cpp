@@ -32,7 +32,7 @@ HermiteSimpsonNlp::HermiteSimpsonNlp(const OptimalControlProblem& problem, int i
       problem_(problem),
       n_(problem.dof()),
       N_(intervals),
-      h_(problem.tf / intervals),
+      nodes_(Eigen::VectorXd::LinSpaced(std::max(intervals, 1) + 1, 0.0, problem.tf)),
       K1_(problem.K1()),
       K2_(problem.K2()),
       guess_(std::move(guess)),
@@ -50,6 +50,8 @@ HermiteSimpsonNlp::HermiteSimpsonNlp(const OptimalControlProblem& problem, int i
     Rs_ = problem.R / rho_;
   }
   if (intervals < 1) throw std::invalid_argument("direct transcription: at least one interval");
+  h_.resize(N_);
+  for (int k = 0; k < N_; ++k) h_[k] = nodes_(k + 1) - nodes_(k);
   if (guess_.rows() != 3 * n_ || guess_.cols() != points())
     throw std::invalid_argument("direct transcription: the start guess must be 3n × (2N+1)");
   d_.resize(n_);
@@ -128,9 +130,16 @@ bool HermiteSimpsonNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipop
 }
 
 bool HermiteSimpsonNlp::get_starting_point(Ipopt::Index, bool init_x, Ipopt::Number* x, bool init_z,
-                                           Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
-                                           Ipopt::Number*) {
-  if (!init_x || init_z || init_lambda) return false;
+                                           Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index, bool init_lambda,
+                                           Ipopt::Number* lambda) {
+  if ((init_z || init_lambda) && !haveStartMultipliers_) return false;
+  if (init_z) {
+    std::copy(startMultipliers_.zL.data(), startMultipliers_.zL.data() + variables(), z_L);
+    std::copy(startMultipliers_.zU.data(), startMultipliers_.zU.data() + variables(), z_U);
+  }
+  if (init_lambda)
+    std::copy(startMultipliers_.lambda.data(), startMultipliers_.lambda.data() + constraints(), lambda);
+  if (!init_x) return true;
   for (int j = 0; j < points(); ++j)
     for (int r = 0; r < 3 * n_; ++r) x[j * 3 * n_ + r] = guess_(r, j);
   x[mpIndex()] = objective_ == Objective::RunningCost ? problem_.mp : mpGuess_;
@@ -160,12 +169,61 @@ void HermiteSimpsonNlp::evaluate(const double* x) {
 }
 
 double HermiteSimpsonNlp::simpsonWeight(int point) const {
-  if (point % 2 == 1) return 4.0 * h_ / 6.0;
-  return point == 0 || point == points() - 1 ? h_ / 6.0 : 2.0 * h_ / 6.0;
+  if (point % 2 == 1) return 4.0 * h_[point / 2] / 6.0;
+  const int k = point / 2;  // the node between intervals k − 1 and k
+  return ((k > 0 ? h_[k - 1] : 0.0) + (k < N_ ? h_[k] : 0.0)) / 6.0;
+}
+
+HermiteSimpsonNlp::HermiteSimpsonNlp(const OptimalControlProblem& problem, const Eigen::VectorXd& nodes,
+                                     Eigen::MatrixXd guess, double mpGuess, const std::atomic<bool>* cancel,
+                                     std::function<void(int, double)> onIteration, bool exactHessian,
+                                     Objective objective)
+    : HermiteSimpsonNlp(problem, static_cast<int>(nodes.size()) - 1, std::move(guess), mpGuess, cancel,
+                        std::move(onIteration), exactHessian, objective) {
+  if (nodes.size() != N_ + 1 || std::abs(nodes(0)) > 1e-12 * problem.tf ||
+      std::abs(nodes(N_) - problem.tf) > 1e-12 * problem.tf)
+    throw std::invalid_argument("direct transcription: the mesh must run from 0 to tf");
+  for (int k = 0; k < N_; ++k)
+    if (!(nodes(k + 1) > nodes(k))) throw std::invalid_argument("direct transcription: the mesh must increase");
+  nodes_ = nodes;
+  nodes_(N_) = problem.tf;
+  for (int k = 0; k < N_; ++k) h_[k] = nodes_(k + 1) - nodes_(k);
+}
+
+Eigen::VectorXd HermiteSimpsonNlp::pointTimes() const {
+  Eigen::VectorXd t(points());
+  for (int k = 0; k < N_; ++k) {
+    t(2 * k) = nodes_(k);
+    t(2 * k + 1) = nodes_(k) + 0.5 * h_[k];
+  }
+  t(2 * N_) = nodes_(N_);
+  return t;
+}
+
+void HermiteSimpsonNlp::setStartMultipliers(NlpMultipliers start) {
+  if (start.zL.size() != variables() || start.zU.size() != variables() || start.lambda.size() != constraints())
+    throw std::invalid_argument("direct transcription: start multipliers of the wrong size");
+  startMultipliers_ = std::move(start);
+  haveStartMultipliers_ = true;
+}
+
+double HermiteSimpsonNlp::torqueRegularisationValue() const {
+  double reg = 0.0;
+  for (int j = 0; j < points(); ++j)
+    reg += simpsonWeight(j) * solution_.col(j).tail(n_).cwiseQuotient(K1_).squaredNorm();
+  return torqueWeight_ * reg;
 }
 
 double HermiteSimpsonNlp::objectiveValue(const double* x) const {
-  if (objective_ == Objective::MaximisePayload) return -x[mpIndex()];  // maximise mp
+  if (objective_ == Objective::MaximisePayload) {  // maximise mp, less ε Σ_j s_j Σ_i (U_ij/K1_i)²
+    double reg = 0.0;
+    if (torqueWeight_ > 0.0)
+      for (int j = 0; j < points(); ++j) {
+        const Eigen::Map<const Eigen::VectorXd> U(x + var(j, 2, 0), n_);
+        reg += simpsonWeight(j) * U.cwiseQuotient(K1_).squaredNorm();
+      }
+    return -x[mpIndex()] + torqueWeight_ * reg;
+  }
   // Eq. 7–9 by Simpson's rule, /ρ: Σ_j s_j L_j, L = ½ qᵀW1q + ½ q̇ᵀW2q̇ + ½ UᵀRU.
   double J = 0.0;
   for (int j = 0; j < points(); ++j) {
@@ -185,6 +243,10 @@ bool HermiteSimpsonNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool
   std::fill(grad_f, grad_f + n, 0.0);
   if (objective_ == Objective::MaximisePayload) {
     grad_f[mpIndex()] = -1.0;
+    if (torqueWeight_ > 0.0)
+      for (int j = 0; j < points(); ++j)  // 2ε s_j U_ij / K1_i²
+        for (int i = 0; i < n_; ++i)
+          grad_f[var(j, 2, i)] = 2.0 * torqueWeight_ * simpsonWeight(j) * x[var(j, 2, i)] / (K1_(i) * K1_(i));
     return true;
   }
   for (int j = 0; j < points(); ++j) {  // s_j [W1 q; W2 q̇; R U] / ρ (weights symmetric)
@@ -203,14 +265,15 @@ void HermiteSimpsonNlp::constraintValues(double* g) const {
   for (int k = 0; k < N_; ++k) {
     const int a = 2 * k, m = 2 * k + 1, b = 2 * k + 2;
     double* row = g + k * 4 * n_;
+    const double h = h_[k];
     for (int i = 0; i < n_; ++i) {
       const double qa = x[var(a, 0, i)], qm = x[var(m, 0, i)], qb = x[var(b, 0, i)];
       const double va = x[var(a, 1, i)], vm = x[var(m, 1, i)], vb = x[var(b, 1, i)];
       const double aa = qdd_(i, a), am = qdd_(i, m), ab = qdd_(i, b);
-      row[i] = qm - 0.5 * (qa + qb) - h_ / 8.0 * (va - vb);
-      row[n_ + i] = vm - 0.5 * (va + vb) - h_ / 8.0 * (aa - ab);
-      row[2 * n_ + i] = qb - qa - h_ / 6.0 * (va + 4.0 * vm + vb);
-      row[3 * n_ + i] = vb - va - h_ / 6.0 * (aa + 4.0 * am + ab);
+      row[i] = qm - 0.5 * (qa + qb) - h / 8.0 * (va - vb);
+      row[n_ + i] = vm - 0.5 * (va + vb) - h / 8.0 * (aa - ab);
+      row[2 * n_ + i] = qb - qa - h / 6.0 * (va + 4.0 * vm + vb);
+      row[3 * n_ + i] = vb - va - h / 6.0 * (aa + 4.0 * am + ab);
     }
   }
   double* bounds = g + N_ * 4 * n_;
@@ -234,8 +297,8 @@ bool HermiteSimpsonNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x,
 
 void HermiteSimpsonNlp::jacobianEntries(const std::function<void(int, int, double)>& emit) const {
   const int n = n_;
-  const double h = h_;
   for (int k = 0; k < N_; ++k) {
+    const double h = h_[k];
     const int a = 2 * k, m = 2 * k + 1, b = 2 * k + 2;
     const int base = k * 4 * n;
     for (int i = 0; i < n; ++i) {  // Hermite interpolation, q rows
@@ -330,16 +393,21 @@ void HermiteSimpsonNlp::hessianEntries(const double* x, const double* lambda,
     if (values) {
       // μ_j: the weight of q̈_j in the q̇ rows of the intervals touching point j.
       mu_.setZero();
-      const double h = h_;
       auto rowsOf = [&](int k, double cH, double cS) {
         const int base = k * 4 * n;
         for (int i = 0; i < n; ++i) mu_(i) += cH * lambda[base + n + i] + cS * lambda[base + 3 * n + i];
       };
       if (j % 2 == 1) {
-        rowsOf(j / 2, 0.0, -4.0 * h / 6.0);
+        rowsOf(j / 2, 0.0, -4.0 * h_[j / 2] / 6.0);
       } else {
-        if (j > 0) rowsOf(j / 2 - 1, h / 8.0, -h / 6.0);          // j is the interval's end b
-        if (j < points() - 1) rowsOf(j / 2, -h / 8.0, -h / 6.0);  // j is the interval's start a
+        if (j > 0) {  // j is the end b of interval j/2 − 1
+          const double h = h_[j / 2 - 1];
+          rowsOf(j / 2 - 1, h / 8.0, -h / 6.0);
+        }
+        if (j < points() - 1) {  // j is the start a of interval j/2
+          const double h = h_[j / 2];
+          rowsOf(j / 2, -h / 8.0, -h / 6.0);
+        }
       }
       const double mp = x[mpIndex()];
       for (int i = 0; i < n; ++i) {
@@ -352,6 +420,9 @@ void HermiteSimpsonNlp::hessianEntries(const double* x, const double* lambda,
       block.topLeftCorner(2 * n, 2 * n) = ct_.dg_dX;
       block.block(2 * n, 0, n, n) = ct_.dZlambda_dq;  // ∂²/∂U_i∂q_j
       block.block(0, 2 * n, n, n) = ct_.dZlambda_dq.transpose();
+      if (!runningCost && torqueWeight_ > 0.0)  // the regularisation's 2ε s_j / K1_i²
+        for (int i = 0; i < n; ++i)
+          block(2 * n + i, 2 * n + i) += objFactor * 2.0 * torqueWeight_ * simpsonWeight(j) / (K1_(i) * K1_(i));
       if (runningCost) {  // the objective's constant blocks, objFactor·s_j·diag(W1, W2, R)/ρ
         const double s = objFactor * simpsonWeight(j);
         block.block(0, 0, n, n) += s * W1s_;
@@ -410,11 +481,17 @@ bool HermiteSimpsonNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index
   return !(cancel_ && cancel_->load(std::memory_order_relaxed));
 }
 
-void HermiteSimpsonNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index, const Ipopt::Number* x,
-                                          const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index m,
+void HermiteSimpsonNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index nx, const Ipopt::Number* x,
+                                          const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
                                           const Ipopt::Number*, const Ipopt::Number* lambda, Ipopt::Number,
                                           const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {
   status_ = status;
+  solutionMultipliers_ = NlpMultipliers{};
+  if (z_L && z_U && lambda) {
+    solutionMultipliers_.zL = Eigen::Map<const Eigen::VectorXd>(z_L, nx);
+    solutionMultipliers_.zU = Eigen::Map<const Eigen::VectorXd>(z_U, nx);
+    solutionMultipliers_.lambda = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+  }
   solution_.resize(3 * n_, points());
   for (int j = 0; j < points(); ++j)
     for (int r = 0; r < 3 * n_; ++r) solution_(r, j) = x[j * 3 * n_ + r];

@@ -4,7 +4,8 @@
 // as an IPOPT TNLP. Private to core/direct: only .cpp files include it (IpTNLP.hpp is heavy).
 //
 //   maximise mp  over  z_j = [q_j; q̇_j; U_j] at the nodes and midpoints j = 0 … 2N, and mp
-//   subject to, on every interval k (points a = 2k, m = 2k+1, b = 2k+2, width h = tf/N),
+//   subject to, on every interval k (points a = 2k, m = 2k+1, b = 2k+2, width h = h_k: the
+//   mesh t_0 = 0 < t_1 < … < t_N = tf, uniform unless the node times are given),
 //     x_m − ½ (x_a + x_b) − h/8 (f_a − f_b) = 0              (Hermite interpolation)
 //     x_b − x_a − h/6 (f_a + 4 f_m + f_b) = 0                 (Simpson quadrature)
 //   with x = [q; q̇] and f = [q̇; q̈(q, q̇, U, mp)] (Eq. 3–6);
@@ -40,6 +41,14 @@
 
 namespace payload::direct {
 
+// IPOPT's multipliers in its own order and signs (Lagrangian f + λᵀg − z_Lᵀ(x − x_L) +
+// z_Uᵀ(x − x_U)): a solution's, or a start for warm_start_init_point.
+struct NlpMultipliers {
+  Eigen::VectorXd zL, zU;  // variables()
+  Eigen::VectorXd lambda;  // constraints(): 4n per interval, then n per point
+  bool empty() const { return lambda.size() == 0; }
+};
+
 class HermiteSimpsonNlp : public Ipopt::TNLP {
  public:
   enum class Objective {
@@ -52,6 +61,30 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
                     double mpGuess, const std::atomic<bool>* cancel,
                     std::function<void(int, double)> onIteration, bool exactHessian = true,
                     Objective objective = Objective::MaximisePayload);
+  // The same on the mesh `nodes` (N+1 increasing times from 0 to tf, s); `guess` at
+  // pointTimes().
+  HermiteSimpsonNlp(const OptimalControlProblem& problem, const Eigen::VectorXd& nodes, Eigen::MatrixXd guess,
+                    double mpGuess, const std::atomic<bool>* cancel, std::function<void(int, double)> onIteration,
+                    bool exactHessian = true, Objective objective = Objective::MaximisePayload);
+
+  // MaximisePayload only: minimise −mp + ε ∫ Σ_i (U_i/K1_i)² dt (Simpson's rule) instead of
+  // −mp, ε in kg/s. The term picks, among the motions that carry (nearly) the most, the one of
+  // least normalised effort, so joints the payload does not depend on get smooth torques
+  // instead of arbitrary ones; it lowers mp_limit by at most ε ∫ Σ (U*/K1)² dt at the
+  // unregularised optimum U*.
+  void setTorqueRegularisation(double epsilon) { torqueWeight_ = epsilon; }
+  // ε ∫ Σ (U/K1)² dt at the solution, kg.
+  double torqueRegularisationValue() const;
+
+  int intervals() const { return N_; }
+  const Eigen::VectorXd& nodes() const { return nodes_; }  // s, N+1
+  // The collocation points t_2k = t_k (nodes), t_2k+1 = t_k + h_k/2, s.
+  Eigen::VectorXd pointTimes() const;
+  // Multipliers for IPOPT's warm start (warm_start_init_point): given to IPOPT when it asks.
+  void setStartMultipliers(NlpMultipliers start);
+  bool hasStartMultipliers() const { return haveStartMultipliers_; }
+  // After finalize_solution: IPOPT's multipliers at the solution (empty if it gave none).
+  const NlpMultipliers& solutionMultipliers() const { return solutionMultipliers_; }
 
   int points() const { return 2 * N_ + 1; }
   int variables() const { return points() * 3 * n_ + 1; }
@@ -114,8 +147,8 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
  private:
   int mpIndex() const { return points() * 3 * n_; }
   int var(int point, int block, int i) const { return (point * 3 + block) * n_ + i; }  // block 0 q, 1 q̇, 2 U
-  // s: Simpson weight of collocation point j (h/6 at t = 0, tf; 2h/6 at inner nodes; 4h/6
-  // at midpoints).
+  // s: Simpson weight of collocation point j (h_0/6 at t = 0, h_{N−1}/6 at tf, (h_{k−1} +
+  // h_k)/6 at inner node k, 4h_k/6 at the midpoint of interval k).
   double simpsonWeight(int point) const;
   // ∂(μᵀq̈)/∂[q, q̇, U, mp] at point values (3n + 1), exact.
   void firstDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& U,
@@ -125,7 +158,8 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
   OptimalControlProblem problem_;
   int n_;
   int N_;
-  double h_;  // s, interval width
+  Eigen::VectorXd nodes_;   // s, the mesh
+  std::vector<double> h_;   // s, interval widths
   Eigen::VectorXd K1_, K2_;
   Eigen::MatrixXd guess_;
   double mpGuess_;
@@ -141,6 +175,7 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
   Eigen::VectorXd x_;  // the point the caches belong to
   bool haveX_ = false;
   bool exactHessian_;
+  double torqueWeight_ = 0.0;  // ε, kg/s
   Objective objective_;
   double rho_ = 1.0;
   Eigen::MatrixXd W1s_, W2s_, Rs_;  // weights / ρ
@@ -148,6 +183,8 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
   Eigen::VectorXd mu_, gPlus_, gMinus_;
 
   Eigen::MatrixXd solution_;
+  NlpMultipliers startMultipliers_, solutionMultipliers_;
+  bool haveStartMultipliers_ = false;
   Eigen::MatrixXd simpsonMultipliers_;
   Eigen::MatrixXd hermiteMultipliers_;
   double solutionMp_ = 0.0;

@@ -35,6 +35,21 @@ Ipopt::ApplicationReturnStatus solveWithIpopt(const Ipopt::SmartPtr<HermiteSimps
   // with AMD, which grows about linearly: docs/performance.md).
   app->Options()->SetIntegerValue("mumps_pivot_order", 0);
   app->Options()->SetNumericValue("max_cpu_time", settings.maxCpuTime_s);
+  if (nlp->hasStartMultipliers()) {
+    // A start from the previous mesh's solution, primal and dual (IPOPT's warm start).
+    app->Options()->SetStringValue("warm_start_init_point", "yes");
+    app->Options()->SetNumericValue("warm_start_bound_push", settings.warmPush);
+    app->Options()->SetNumericValue("warm_start_bound_frac", settings.warmPush);
+    app->Options()->SetNumericValue("warm_start_slack_bound_push", settings.warmPush);
+    app->Options()->SetNumericValue("warm_start_slack_bound_frac", settings.warmPush);
+    app->Options()->SetNumericValue("warm_start_mult_bound_push", settings.warmPush);
+    app->Options()->SetNumericValue("mu_init", settings.warmMu);
+  }
+  if (settings.timingStatistics) {
+    app->Options()->SetStringValue("print_timing_statistics", "yes");
+    app->Options()->SetIntegerValue("print_level", 3);
+    app->Options()->SetStringValue("print_timing_statistics", "yes");
+  }
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("direct transcription: IPOPT failed to start");
   return app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
 }

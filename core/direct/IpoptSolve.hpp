@@ -14,6 +14,13 @@ struct IpoptSettings {
   int maxIterations = 3000;     // max_iter
   double maxCpuTime_s = 600.0;  // max_cpu_time, s
   bool exactHessian = true;     // else limited-memory quasi-Newton
+  // With start multipliers on the NLP (HermiteSimpsonNlp::setStartMultipliers): IPOPT's
+  // warm_start_init_point, the start pushed only this far inside its bounds, and the barrier
+  // parameter started at warmMu (a start near the solution needs no large μ).
+  double warmMu = 1e-6;
+  double warmPush = 1e-6;
+  // Print IPOPT's timing statistics (print_timing_statistics) to stdout.
+  bool timingStatistics = false;
 };
 
 // Solves `nlp` (its finalize_solution holds the result). IPOPT 3.11 with sequential MUMPS

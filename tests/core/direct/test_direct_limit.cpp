@@ -158,8 +158,11 @@ TEST(DirectLimit, ConvergesUnderMeshRefinementFromEitherStart) {
   ASSERT_GE(cold.meshes.size(), 3u);
   const auto& last = cold.meshes.back();
   const auto& before = cold.meshes[cold.meshes.size() - 2];
-  EXPECT_EQ(last.intervals, 2 * before.intervals);
+  // Refined where the error estimate is (some intervals halved, not all), and converged.
+  EXPECT_GT(last.intervals, before.intervals);
+  EXPECT_LE(last.intervals, 2 * before.intervals);
   EXPECT_LT(std::abs(last.mp - before.mp), 1e-3);
+  EXPECT_LT(cold.errorEstimate, 1e-3);
   EXPECT_LT(last.largestDefect, 1e-6);
   EXPECT_EQ(cold.meshPoints, 2 * cold.intervals + 1);
   // The trajectory at the limit: the end conditions (Eq. 25) and U− ≤ U ≤ U+ (Eq. 24).

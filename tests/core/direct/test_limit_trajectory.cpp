@@ -44,13 +44,12 @@ TEST(LimitTrajectory, MatchesTheCollocationPointsAndTheTask) {
   const Solved& s = paperLimit();
   ASSERT_GT(s.limit.intervals, 0) << s.limit.message;
   const int N = s.limit.intervals;
-  // A grid holding every collocation point: the interpolants pass through them.
-  const Trajectory tr = direct::sampleLimitTrajectory(s.problem, s.limit, 2 * N + 1);
+  // At the collocation points the interpolants pass through them (the torque unclipped).
+  const Trajectory tr = direct::sampleLimitTrajectory(s.problem, s.limit, s.limit.t);
   ASSERT_EQ(tr.t.size(), 2 * N + 1);
   EXPECT_LT((tr.q - s.limit.q).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((tr.qd - s.limit.qd).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_LT((tr.U - s.limit.U).cwiseAbs().maxCoeff(),
-            1e-3);  // N·m: clipped to the bounds IPOPT meets to 1e-6
+  EXPECT_LT((tr.U - s.limit.U).cwiseAbs().maxCoeff(), 1e-9);  // N·m
   const int last = static_cast<int>(tr.t.size()) - 1;
   EXPECT_LT((tr.q.col(0) - s.problem.q0).norm(), 1e-9);
   EXPECT_LT((tr.q.col(last) - s.problem.qf).norm(), 1e-9);
@@ -66,10 +65,14 @@ TEST(LimitTrajectory, ObeysTheBoundsAndTheDynamicsAtMpLimitBetweenPoints) {
   const Eigen::VectorXd K1 = s.problem.K1(), K2 = s.problem.K2();
   const int n = s.problem.dof();
   for (int k = 0; k < samples; ++k)
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(tr.Uplus(i, k), K1(i) - K2(i) * tr.qd(i, k), 1e-9);  // Eq. 24
+  // The transcription holds the motor bounds at its collocation points (the quadratic
+  // between them is not clipped: it may pass a bound where a motor switches).
+  const Trajectory atPoints = direct::sampleLimitTrajectory(s.problem, s.limit, s.limit.t);
+  for (int k = 0; k < atPoints.t.size(); ++k)
     for (int i = 0; i < n; ++i) {
-      EXPECT_NEAR(tr.Uplus(i, k), K1(i) - K2(i) * tr.qd(i, k), 1e-9);  // Eq. 24
-      EXPECT_LE(tr.U(i, k), tr.Uplus(i, k) + 1e-3 * K1(i)) << "t = " << tr.t(k);
-      EXPECT_GE(tr.U(i, k), tr.Uminus(i, k) - 1e-3 * K1(i)) << "t = " << tr.t(k);
+      EXPECT_LE(atPoints.U(i, k), atPoints.Uplus(i, k) + 1e-3 * K1(i)) << "t = " << atPoints.t(k);
+      EXPECT_GE(atPoints.U(i, k), atPoints.Uminus(i, k) - 1e-3 * K1(i)) << "t = " << atPoints.t(k);
     }
   // Inverse dynamics at mp_limit with q̈ from central differences of the sampled q̇ must
   // give back the sampled torques (a wrong mp shifts them by ≈ the payload's weight).
