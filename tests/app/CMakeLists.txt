@@ -52,10 +52,11 @@ add_test(NAME cli.maxpayload.shooting COMMAND payload-cli maxpayload ${PROJECT_S
 set_tests_properties(cli.maxpayload.shooting PROPERTIES LABELS "app;shooting" PASS_REGULAR_EXPRESSION "\"mp_max\":5\\.5[0-6].*\"replay_terminal_error\"")
 
 # payload-cli limit: the direct maximum payload on the paper's case (docs/reproduction.md: the
-# indirect method with exact costates reaches 6.00 kg; the direct limit is about 6.00 kg).
+# indirect method with exact costates reaches 6.00 kg; the direct limit is about 6.00 kg), and
+# the open-loop replay of its torques reached tf.
 add_test(NAME cli.limit.paper COMMAND payload-cli limit ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --json)
 set_tests_properties(cli.limit.paper PROPERTIES LABELS app
-  PASS_REGULAR_EXPRESSION "\"mesh_points\":[0-9]+.*\"mp_limit\":6\\.00[0-9]*,\"status\":\"converged\"")
+  PASS_REGULAR_EXPRESSION "\"mesh_points\":[0-9]+.*\"mp_limit\":6\\.00[0-9]*,\"replay\":\\{.*\"ok\":true.*\"status\":\"converged\"")
 # payload-cli sweep: an unknown --param key is bad input (exit 2) and the message names it.
 add_test(NAME cli.sweep.bad_param
   COMMAND sh -c "\"$<TARGET_FILE:payload-cli>\" sweep \"${PROJECT_SOURCE_DIR}/models/twolink/twolink.json\" --param weights.W3 --values 0,1 2>&1; echo exit=$?")
