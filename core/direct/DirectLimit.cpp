@@ -236,19 +236,19 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
       const LimitReplayResult replay = replayLimit(problem, result, ro);
       mesh.replayDeviation = replay.ok ? replay.maxDeviation() : INFINITY;
       result.replayDeviation = mesh.replayDeviation;
-      // Stop when within replayTol, at the cap, or when the last replay mesh did not bring the
-      // departure down (an unstable arm amplifies any residual open loop: a finer mesh then
-      // does not help).
-      const bool improved = !(mesh.replayDeviation >= lastReplay);
+      // Stop when within replayTol, at the cap, or when the last replay mesh did not halve the
+      // departure (an unstable arm amplifies any residual open loop: a finer mesh then does
+      // not help; the Panda: 298 → 249 rad).
+      const bool improved = mesh.replayDeviation < 0.5 * lastReplay;
       lastReplay = std::min(lastReplay, mesh.replayDeviation);
-      if (!improved) {  // the mesh before replays better: it stands
+      if (!improved) {  // the mesh before stands
         const int iterations = result.iterations;
         std::vector<MeshSolve> meshes = result.meshes;
         meshes.push_back(mesh);
         result = acceptedBeforeReplay;
         result.iterations = iterations;
         result.meshes = meshes;
-        std::snprintf(text, sizeof text, "; the replay mesh of %d intervals replays no better (%.3g): %d intervals kept",
+        std::snprintf(text, sizeof text, "; the replay mesh of %d intervals does not halve the replay's departure (%.3g): %d intervals kept",
                       intervals, mesh.replayDeviation, result.intervals);
         result.message += text;
         break;

@@ -65,7 +65,8 @@ struct LimitOptions {
   double refineRelTol = 1e-3;  // of mp_limit (0.1 %: heavy arms)
   // After convergence: while the open-loop replay of the motion departs from it by more than
   // replayTol (rad or rad/s), the intervals where the local replay departs most are halved
-  // and the NLP solved again, at most replayRefinements times. 0: no replay.
+  // and the NLP solved again, at most replayRefinements times; a mesh that does not halve the
+  // departure is dropped (the one before stands). 0: no replay.
   int replayRefinements = 0;
   double replayTol = 1e-2;  // rad, rad/s
   // Each finer mesh starts from the previous solution's primal and dual values (IPOPT's
