@@ -45,8 +45,7 @@ Ipopt::ApplicationReturnStatus solveWithIpopt(const Ipopt::SmartPtr<HermiteSimps
     app->Options()->SetNumericValue("warm_start_mult_bound_push", settings.warmPush);
     app->Options()->SetNumericValue("mu_init", settings.warmMu);
   }
-  if (settings.timingStatistics) {
-    app->Options()->SetStringValue("print_timing_statistics", "yes");
+  if (settings.timingStatistics) {  // IPOPT's summary and timing table on stdout
     app->Options()->SetIntegerValue("print_level", 3);
     app->Options()->SetStringValue("print_timing_statistics", "yes");
   }
