@@ -79,8 +79,7 @@ LimitArguments parse(const Arguments& args) {
       out.regularisation = std::strtod(v.c_str(), &end);
       if (end == v.c_str() || *end != '\0' || !(out.regularisation >= 0.0) || out.regularisation > 1.0)
         throw UsageError("--regularisation needs a number from 0 to 1 (got '" + v + "')");
-    }
-    else if (a == "-h" || a == "--help") {
+    } else if (a == "-h" || a == "--help") {
       std::printf(
           "Usage: payload-cli limit PROJECT [--set KEY=VALUE]... [--intervals N] [--no-warm] [--csv FILE]\n"
           "                         [--trajectory-csv FILE] [--samples N] [--json]\n"
@@ -92,11 +91,13 @@ LimitArguments parse(const Arguments& args) {
           "  --no-warm        start from an inverse-dynamics guess, not the indirect solution\n"
           "  --csv FILE       t, q, qd, U at the collocation points of the finest mesh\n"
           "  --trajectory-csv FILE  the trajectory at mp_limit in the CSV format of solve --csv (t, q,\n"
-          "                   qd, u, Uplus, Uminus, lambda, x y z) on N uniform samples (--samples, default 201)\n"
+          "                   qd, u, Uplus, Uminus, lambda, x y z) on N uniform samples (--samples, default "
+          "201)\n"
           "                   and, of every mesh interval, its node, quarter points and midpoint\n"
           "  --replay-refinements N  at most N meshes refined where the open-loop replay of the torques\n"
           "                   departs by more than 0.01 rad or rad/s (default 2; 0: none)\n"
-          "  --regularisation F  the effort term subtracted from mp, as a fraction of tol (default 0.1; 0: none)\n"
+          "  --regularisation F  the effort term subtracted from mp, as a fraction of tol (default 0.1; 0: "
+          "none)\n"
           "  --no-warm-multipliers  finer meshes start from the primal solution only, not its multipliers\n"
           "  --ipopt-timing   IPOPT's timing statistics of every mesh on stdout\n"
           "  --json           one JSON object on stdout\n");
@@ -178,19 +179,19 @@ int body(const LimitArguments& a) {
   if (a.json) {
     json meshes = json::array();
     for (const auto& m : r.meshes)
-      meshes.push_back({{"intervals", m.intervals},
-                        {"mp", m.mp},
-                        {"iterations", m.iterations},
-                        {"time_s", m.time_s},
-                        {"largest_defect", m.largestDefect},
-                        {"status", m.status},
-                        {"error_estimate_kg", std::isfinite(m.errorEstimate) ? json(m.errorEstimate) : json(nullptr)},
-                        {"regularisation_kg", m.regularisation},
-                        {"smallest_interval_s", m.smallestInterval},
-                        {"largest_interval_s", m.largestInterval},
-                        {"replay_deviation",
-                         std::isfinite(m.replayDeviation) ? json(m.replayDeviation) : json(nullptr)},
-                        {"refined_on", m.refinedOn}});
+      meshes.push_back(
+          {{"intervals", m.intervals},
+           {"mp", m.mp},
+           {"iterations", m.iterations},
+           {"time_s", m.time_s},
+           {"largest_defect", m.largestDefect},
+           {"status", m.status},
+           {"error_estimate_kg", std::isfinite(m.errorEstimate) ? json(m.errorEstimate) : json(nullptr)},
+           {"regularisation_kg", m.regularisation},
+           {"smallest_interval_s", m.smallestInterval},
+           {"largest_interval_s", m.largestInterval},
+           {"replay_deviation", std::isfinite(m.replayDeviation) ? json(m.replayDeviation) : json(nullptr)},
+           {"refined_on", m.refinedOn}});
     json j = {{"status", r.status},
               {"message", r.message},
               {"mp_limit", r.intervals > 0 ? json(r.mpLimit) : json(nullptr)},
@@ -206,16 +207,18 @@ int body(const LimitArguments& a) {
     j["error_estimate_kg"] = std::isfinite(r.errorEstimate) ? json(r.errorEstimate) : json(nullptr);
     j["replay_refinements"] = r.replayRefinements;
     auto finite = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-    j["replay"] = {{"ok", replay.ok},
-                   {"message", replay.message},
-                   {"max_deviation_q_rad", finite(replay.maxDeviationQ)},
-                   {"max_deviation_qd_rad_s", finite(replay.maxDeviationQd)},
-                   {"terminal_max_abs", finite(replay.terminalMaxAbs)},
-                   {"points", replay.checkedPoints},
-                   {"steps", replay.steps},
-                   {"torque", "piecewise quadratic through U_k, U_k+1/2, U_k+1 (Hermite-Simpson), not clipped"}};
+    j["replay"] = {
+        {"ok", replay.ok},
+        {"message", replay.message},
+        {"max_deviation_q_rad", finite(replay.maxDeviationQ)},
+        {"max_deviation_qd_rad_s", finite(replay.maxDeviationQd)},
+        {"terminal_max_abs", finite(replay.terminalMaxAbs)},
+        {"points", replay.checkedPoints},
+        {"steps", replay.steps},
+        {"torque", "piecewise quadratic through U_k, U_k+1/2, U_k+1 (Hermite-Simpson), not clipped"}};
     // At the collocation points, where the transcription enforces its bounds.
-    if (r.intervals > 0) addLimitViolations(j, limitViolations(*l.problem.model, r.q, r.qd, r.U), l.problem.constraints);
+    if (r.intervals > 0)
+      addLimitViolations(j, limitViolations(*l.problem.model, r.q, r.qd, r.U), l.problem.constraints);
     std::printf("%s\n", j.dump().c_str());
   } else {
     std::printf("status: %s\n", r.status.c_str());
@@ -223,13 +226,13 @@ int body(const LimitArguments& a) {
     std::printf("mesh: %d intervals (%d points)\niterations: %d\ntime: %.3f s\n", r.intervals, r.meshPoints,
                 r.iterations, r.time_s);
     for (const auto& m : r.meshes)
-      std::printf("  N = %4d: mp = %.6f kg, %d iterations, %.2f s, %s, error estimate %.3g kg%s%s\n", m.intervals,
-                  m.mp, m.iterations, m.time_s, m.status.c_str(), m.errorEstimate,
+      std::printf("  N = %4d: mp = %.6f kg, %d iterations, %.2f s, %s, error estimate %.3g kg%s%s\n",
+                  m.intervals, m.mp, m.iterations, m.time_s, m.status.c_str(), m.errorEstimate,
                   m.refinedOn.empty() ? "" : ", refined on ", m.refinedOn.c_str());
     if (r.intervals > 0) {
       if (replay.ok)
-        std::printf("open-loop replay: max deviation %.3g rad, %.3g rad/s; at tf %.3g\n", replay.maxDeviationQ,
-                    replay.maxDeviationQd, replay.terminalMaxAbs);
+        std::printf("open-loop replay: max deviation %.3g rad, %.3g rad/s; at tf %.3g\n",
+                    replay.maxDeviationQ, replay.maxDeviationQd, replay.terminalMaxAbs);
       else
         std::printf("open-loop replay: %s\n", replay.message.c_str());
     }

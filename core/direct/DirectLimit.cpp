@@ -109,8 +109,8 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
   double mpGuess = warm ? warm->mp : 0.0;
   NlpMultipliers multipliers;
   double previous = NAN;
-  double lastReplay = INFINITY;  // rad or rad/s
-  bool converged = false;      // the error refinement's criterion met
+  double lastReplay = INFINITY;      // rad or rad/s
+  bool converged = false;            // the error refinement's criterion met
   LimitResult acceptedBeforeReplay;  // the converged result, kept if a replay mesh fails
   const int maxMeshes = options.maxRefinements + 1 + std::max(0, options.replayRefinements);
   for (int meshIndex = 0; meshIndex < maxMeshes; ++meshIndex) {
@@ -131,7 +131,7 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
     if (options.warmMultipliers && !multipliers.empty()) nlp->setStartMultipliers(multipliers);
     if (options.torqueRegularisation > 0.0) {
       const double tolGuess = std::max(options.refineTol, options.refineRelTol * std::abs(mpGuess));  // kg
-      nlp->setTorqueRegularisation(options.torqueRegularisation * tolGuess / (n * problem.tf));  // kg/s
+      nlp->setTorqueRegularisation(options.torqueRegularisation * tolGuess / (n * problem.tf));       // kg/s
     }
     IpoptSettings settings{options.tol, options.maxIterations, left, options.exactHessian};
     settings.timingStatistics = options.timingStatistics;
@@ -165,7 +165,7 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
         break;
       }
       result.ok = false;
-      result.status = cancelled                                    ? "cancelled"
+      result.status = cancelled                                   ? "cancelled"
                       : status == Ipopt::Maximum_CpuTime_Exceeded ? "time_cap"
                       : result.intervals > 0                      ? "not_converged"
                                                                   : "failed";
@@ -198,8 +198,8 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
         result.ok = true;
         result.status = "converged";
         std::snprintf(text, sizeof text,
-                      "mesh of %d intervals within %.3g kg of the previous one, error estimate %.3g kg", intervals,
-                      tol, mesh.errorEstimate);
+                      "mesh of %d intervals within %.3g kg of the previous one, error estimate %.3g kg",
+                      intervals, tol, mesh.errorEstimate);
         result.message = text;
         acceptedBeforeReplay = result;
         acceptedBeforeReplay.meshes.push_back(mesh);
@@ -248,15 +248,17 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
         result = acceptedBeforeReplay;
         result.iterations = iterations;
         result.meshes = meshes;
-        std::snprintf(text, sizeof text, "; the replay mesh of %d intervals does not halve the replay's departure (%.3g): %d intervals kept",
+        std::snprintf(text, sizeof text,
+                      "; the replay mesh of %d intervals does not halve the replay's departure (%.3g): %d "
+                      "intervals kept",
                       intervals, mesh.replayDeviation, result.intervals);
         result.message += text;
         break;
       }
       acceptedBeforeReplay = result;
       acceptedBeforeReplay.meshes.push_back(mesh);
-      if (result.replayRefinements >= options.replayRefinements || !(mesh.replayDeviation > options.replayTol) ||
-          replay.localDeviation.size() != intervals) {
+      if (result.replayRefinements >= options.replayRefinements ||
+          !(mesh.replayDeviation > options.replayTol) || replay.localDeviation.size() != intervals) {
         result.meshes.push_back(mesh);
         if (result.replayRefinements > 0) {
           std::snprintf(text, sizeof text, "; open-loop replay within %.3g after %d replay mesh(es)",

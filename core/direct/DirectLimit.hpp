@@ -53,9 +53,9 @@ struct LimitProgress {
 };
 
 struct LimitOptions {
-  int intervals = 20;        // first mesh (N uniform intervals, 2N+1 collocation points)
-  int maxIntervals = 640;    // refinement stops here
-  int maxRefinements = 6;    // refined meshes after the first (0: the first mesh only)
+  int intervals = 20;      // first mesh (N uniform intervals, 2N+1 collocation points)
+  int maxIntervals = 640;  // refinement stops here
+  int maxRefinements = 6;  // refined meshes after the first (0: the first mesh only)
   // The refinement stops when two successive meshes differ by less than
   // tol = max(refineTol, refineRelTol·mp_limit) and the finer mesh's payload error estimate
   // Σ ε_k is below tol too; until then the intervals with ε_k > tol/(2N) are halved.
@@ -78,7 +78,7 @@ struct LimitOptions {
   double torqueRegularisation = 0.0;
   // IPOPT's timing statistics of every mesh on stdout (print_timing_statistics).
   bool timingStatistics = false;
-  int maxIterations = 3000;    // IPOPT iterations per mesh
+  int maxIterations = 3000;  // IPOPT iterations per mesh
   // IPOPT's tol (its scaled KKT error; the defects are held to 1e-9 apart from it). 1e-8
   // moved mp_limit by less than 1e-4 kg on the shipped arms and took up to 30× the
   // iterations on fine meshes (the PUMA at 160 intervals: 37 iterations against > 1000).
@@ -95,25 +95,25 @@ struct MeshSolve {
   int iterations = 0;
   double time_s = 0.0;
   double largestDefect = 0.0;
-  std::string status;  // IPOPT's return, e.g. "solved", "acceptable"
-  double errorEstimate = NAN;  // kg, Σ ε_k on this mesh (NaN: not solved)
-  double regularisation = 0.0;  // kg, ε ∫ Σ (U/K1)² dt at the solution
+  std::string status;                                    // IPOPT's return, e.g. "solved", "acceptable"
+  double errorEstimate = NAN;                            // kg, Σ ε_k on this mesh (NaN: not solved)
+  double regularisation = 0.0;                           // kg, ε ∫ Σ (U/K1)² dt at the solution
   double smallestInterval = 0.0, largestInterval = 0.0;  // s
-  double replayDeviation = NAN;  // rad or rad/s, when the replay ran on this mesh
-  std::string refinedOn;         // why the next mesh was made: "error", "replay", or empty
+  double replayDeviation = NAN;                          // rad or rad/s, when the replay ran on this mesh
+  std::string refinedOn;  // why the next mesh was made: "error", "replay", or empty
 };
 
 struct LimitResult {
   bool ok = false;     // the last mesh solved and the refinement converged
   std::string status;  // "converged", "not_converged", "failed", "cancelled", "time_cap", "non_finite"
   std::string message;
-  double mpLimit = 0.0;  // kg, on the finest mesh solved
-  int intervals = 0;     // that mesh
-  int meshPoints = 0;    // its collocation points, 2N+1
-  int iterations = 0;    // IPOPT iterations over all meshes
-  double time_s = 0.0;   // s, wall
-  double errorEstimate = NAN;  // kg, Σ ε_k on the finest mesh solved
-  int replayRefinements = 0;   // meshes made on the replay
+  double mpLimit = 0.0;          // kg, on the finest mesh solved
+  int intervals = 0;             // that mesh
+  int meshPoints = 0;            // its collocation points, 2N+1
+  int iterations = 0;            // IPOPT iterations over all meshes
+  double time_s = 0.0;           // s, wall
+  double errorEstimate = NAN;    // kg, Σ ε_k on the finest mesh solved
+  int replayRefinements = 0;     // meshes made on the replay
   double replayDeviation = NAN;  // rad or rad/s, the last replay's (NaN: no replay ran)
   std::vector<MeshSolve> meshes;
   // The trajectory at the limit, at the collocation points t_2k = t_k (nodes), t_2k+1 =

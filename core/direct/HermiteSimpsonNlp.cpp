@@ -130,8 +130,8 @@ bool HermiteSimpsonNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipop
 }
 
 bool HermiteSimpsonNlp::get_starting_point(Ipopt::Index, bool init_x, Ipopt::Number* x, bool init_z,
-                                           Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index, bool init_lambda,
-                                           Ipopt::Number* lambda) {
+                                           Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index,
+                                           bool init_lambda, Ipopt::Number* lambda) {
   if ((init_z || init_lambda) && !haveStartMultipliers_) return false;
   if (init_z) {
     std::copy(startMultipliers_.zL.data(), startMultipliers_.zL.data() + variables(), z_L);
@@ -184,7 +184,8 @@ HermiteSimpsonNlp::HermiteSimpsonNlp(const OptimalControlProblem& problem, const
       std::abs(nodes(N_) - problem.tf) > 1e-12 * problem.tf)
     throw std::invalid_argument("direct transcription: the mesh must run from 0 to tf");
   for (int k = 0; k < N_; ++k)
-    if (!(nodes(k + 1) > nodes(k))) throw std::invalid_argument("direct transcription: the mesh must increase");
+    if (!(nodes(k + 1) > nodes(k)))
+      throw std::invalid_argument("direct transcription: the mesh must increase");
   nodes_ = nodes;
   nodes_(N_) = problem.tf;
   for (int k = 0; k < N_; ++k) h_[k] = nodes_(k + 1) - nodes_(k);
@@ -201,7 +202,8 @@ Eigen::VectorXd HermiteSimpsonNlp::pointTimes() const {
 }
 
 void HermiteSimpsonNlp::setStartMultipliers(NlpMultipliers start) {
-  if (start.zL.size() != variables() || start.zU.size() != variables() || start.lambda.size() != constraints())
+  if (start.zL.size() != variables() || start.zU.size() != variables() ||
+      start.lambda.size() != constraints())
     throw std::invalid_argument("direct transcription: start multipliers of the wrong size");
   startMultipliers_ = std::move(start);
   haveStartMultipliers_ = true;
@@ -422,7 +424,8 @@ void HermiteSimpsonNlp::hessianEntries(const double* x, const double* lambda,
       block.block(0, 2 * n, n, n) = ct_.dZlambda_dq.transpose();
       if (!runningCost && torqueWeight_ > 0.0)  // the regularisation's 2ε s_j / K1_i²
         for (int i = 0; i < n; ++i)
-          block(2 * n + i, 2 * n + i) += objFactor * 2.0 * torqueWeight_ * simpsonWeight(j) / (K1_(i) * K1_(i));
+          block(2 * n + i, 2 * n + i) +=
+              objFactor * 2.0 * torqueWeight_ * simpsonWeight(j) / (K1_(i) * K1_(i));
       if (runningCost) {  // the objective's constant blocks, objFactor·s_j·diag(W1, W2, R)/ρ
         const double s = objFactor * simpsonWeight(j);
         block.block(0, 0, n, n) += s * W1s_;
@@ -451,9 +454,9 @@ void HermiteSimpsonNlp::hessianEntries(const double* x, const double* lambda,
   emit(mpIndex(), mpIndex(), hmm);
 }
 
-bool HermiteSimpsonNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor, Ipopt::Index,
-                               const Ipopt::Number* lambda, bool, Ipopt::Index nele_hess, Ipopt::Index* iRow,
-                               Ipopt::Index* jCol, Ipopt::Number* values) {
+bool HermiteSimpsonNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
+                               Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index nele_hess,
+                               Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
   int e = 0;
   try {
     if (values == nullptr) {
@@ -463,7 +466,8 @@ bool HermiteSimpsonNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt
         ++e;
       });
     } else {
-      hessianEntries(x, lambda, [&](int, int, double v) { values[e++] = v; }, obj_factor);
+      hessianEntries(
+          x, lambda, [&](int, int, double v) { values[e++] = v; }, obj_factor);
     }
   } catch (const std::exception&) {
     return false;

@@ -64,8 +64,9 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
   // The same on the mesh `nodes` (N+1 increasing times from 0 to tf, s); `guess` at
   // pointTimes().
   HermiteSimpsonNlp(const OptimalControlProblem& problem, const Eigen::VectorXd& nodes, Eigen::MatrixXd guess,
-                    double mpGuess, const std::atomic<bool>* cancel, std::function<void(int, double)> onIteration,
-                    bool exactHessian = true, Objective objective = Objective::MaximisePayload);
+                    double mpGuess, const std::atomic<bool>* cancel,
+                    std::function<void(int, double)> onIteration, bool exactHessian = true,
+                    Objective objective = Objective::MaximisePayload);
 
   // MaximisePayload only: minimise −mp + ε ∫ Σ_i (U_i/K1_i)² dt (Simpson's rule) instead of
   // −mp, ε in kg/s. The term picks, among the motions that carry (nearly) the most, the one of
@@ -158,8 +159,8 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
   OptimalControlProblem problem_;
   int n_;
   int N_;
-  Eigen::VectorXd nodes_;   // s, the mesh
-  std::vector<double> h_;   // s, interval widths
+  Eigen::VectorXd nodes_;  // s, the mesh
+  std::vector<double> h_;  // s, interval widths
   Eigen::VectorXd K1_, K2_;
   Eigen::MatrixXd guess_;
   double mpGuess_;

@@ -12,7 +12,8 @@ HsInterpolant::HsInterpolant(Eigen::VectorXd t, Eigen::MatrixXd q, Eigen::Matrix
   const long points = t_.size();
   if (points < 3 || points % 2 == 0 || q_.cols() != points || qd_.cols() != points || U_.cols() != points ||
       qdd_.cols() != points)
-    throw std::invalid_argument("Hermite-Simpson interpolant: 2N+1 collocation points of q, qd, U, qdd needed");
+    throw std::invalid_argument(
+        "Hermite-Simpson interpolant: 2N+1 collocation points of q, qd, U, qdd needed");
 }
 
 int HsInterpolant::intervalAt(double t) const {

@@ -15,10 +15,11 @@ namespace payload::direct {
 class HsInterpolant {
  public:
   // t: the 2N+1 collocation times (s); q, qd, U, qdd: n × (2N+1) (rad, rad/s, N·m, rad/s²).
-  HsInterpolant(Eigen::VectorXd t, Eigen::MatrixXd q, Eigen::MatrixXd qd, Eigen::MatrixXd U, Eigen::MatrixXd qdd);
+  HsInterpolant(Eigen::VectorXd t, Eigen::MatrixXd q, Eigen::MatrixXd qd, Eigen::MatrixXd U,
+                Eigen::MatrixXd qdd);
 
   int intervals() const { return static_cast<int>(t_.size() - 1) / 2; }
-  double node(int k) const { return t_(2 * k); }                  // s
+  double node(int k) const { return t_(2 * k); }                   // s
   double width(int k) const { return t_(2 * k + 2) - t_(2 * k); }  // s
   // The interval holding t (the last one at tf; clamped outside [0, tf]).
   int intervalAt(double t) const;

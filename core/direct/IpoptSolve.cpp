@@ -49,7 +49,8 @@ Ipopt::ApplicationReturnStatus solveWithIpopt(const Ipopt::SmartPtr<HermiteSimps
     app->Options()->SetIntegerValue("print_level", 3);
     app->Options()->SetStringValue("print_timing_statistics", "yes");
   }
-  if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("direct transcription: IPOPT failed to start");
+  if (app->Initialize() != Ipopt::Solve_Succeeded)
+    throw std::runtime_error("direct transcription: IPOPT failed to start");
   return app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
 }
 

@@ -62,7 +62,8 @@ class ArmUnderTorque : public bvp::BvpProblem {
 };
 
 // max(|q − q̃|) and max(|q̇ − q̇̃|) at t.
-void deviation(const HsInterpolant& motion, int k, double t, const Eigen::VectorXd& x, double& dq, double& dqd) {
+void deviation(const HsInterpolant& motion, int k, double t, const Eigen::VectorXd& x, double& dq,
+               double& dqd) {
   HsInterpolant::Sample s;
   motion.evaluate(k, std::clamp((t - motion.node(k)) / motion.width(k), 0.0, 1.0), s);
   const long n = s.q.size();
@@ -76,7 +77,8 @@ LimitReplayResult replayLimit(const OptimalControlProblem& problem, const LimitR
                               const LimitReplayOptions& options) {
   LimitReplayResult out;
   const int n = problem.dof();
-  if (!problem.model || limit.intervals < 1 || limit.q.cols() != 2 * limit.intervals + 1 || !(problem.tf > 0.0)) {
+  if (!problem.model || limit.intervals < 1 || limit.q.cols() != 2 * limit.intervals + 1 ||
+      !(problem.tf > 0.0)) {
     out.message = "nothing to replay: the limit has no mesh";
     return out;
   }
@@ -98,8 +100,8 @@ LimitReplayResult replayLimit(const OptimalControlProblem& problem, const LimitR
     for (int k = 0; k < N; ++k) {  // from X(0), open loop, restarted at each node
       arm.setInterval(k);
       bvp::SegmentRecord record;
-      const bvp::SegmentOutcome o = integrator.integrate(motion.node(k), motion.node(k) + motion.width(k), x, xEnd,
-                                                         nullptr, &record);
+      const bvp::SegmentOutcome o =
+          integrator.integrate(motion.node(k), motion.node(k) + motion.width(k), x, xEnd, nullptr, &record);
       if (o != bvp::SegmentOutcome::Ok) {
         out.message = "the replay did not reach tf: " + integrator.message();
         out.steps = integrator.totalSteps();
@@ -114,8 +116,8 @@ LimitReplayResult replayLimit(const OptimalControlProblem& problem, const LimitR
       out.checkedPoints += static_cast<int>(record.t.size());
       x = xEnd;
     }
-    out.terminalMaxAbs =
-        std::max((x.head(n) - problem.qf).cwiseAbs().maxCoeff(), (x.tail(n) - problem.qdf).cwiseAbs().maxCoeff());
+    out.terminalMaxAbs = std::max((x.head(n) - problem.qf).cwiseAbs().maxCoeff(),
+                                  (x.tail(n) - problem.qdf).cwiseAbs().maxCoeff());
     if (options.local) {  // each interval from the transcription's state at its start
       out.localDeviation.resize(N);
       for (int k = 0; k < N; ++k) {

@@ -38,8 +38,8 @@ struct LimitReplayResult {
 };
 
 struct LimitReplayOptions {
-  double relTol = 1e-10;  // CVODE
-  double absTol = 1e-12;  // rad, rad/s
+  double relTol = 1e-10;   // CVODE
+  double absTol = 1e-12;   // rad, rad/s
   int checkPoints = 2000;  // at least this many points over [0, tf] compared
   bool local = false;      // also the per-interval local replay
   const std::atomic<bool>* cancel = nullptr;

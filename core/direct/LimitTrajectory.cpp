@@ -44,7 +44,8 @@ HsInterpolant limitMotion(const OptimalControlProblem& problem, const LimitResul
   Eigen::MatrixXd qdd(problem.dof(), 2 * N + 1);
   Eigen::VectorXd a(problem.dof());
   for (int j = 0; j <= 2 * N; ++j) {
-    forwardDynamics(*model, ws, limit.q.col(j), limit.qd.col(j), limit.U.col(j), limit.mpLimit, a);  // Eq. 5–6
+    forwardDynamics(*model, ws, limit.q.col(j), limit.qd.col(j), limit.U.col(j), limit.mpLimit,
+                    a);  // Eq. 5–6
     qdd.col(j) = a;
   }
   return HsInterpolant(limit.t, limit.q, limit.qd, limit.U, qdd);
@@ -69,7 +70,8 @@ Eigen::VectorXd limitSampleTimes(const LimitResult& limit, int uniform) {
   return Eigen::Map<const Eigen::VectorXd>(unique.data(), static_cast<long>(unique.size()));
 }
 
-Trajectory sampleLimitTrajectory(const OptimalControlProblem& problem, const LimitResult& limit, int samples) {
+Trajectory sampleLimitTrajectory(const OptimalControlProblem& problem, const LimitResult& limit,
+                                 int samples) {
   if (limit.intervals < 1 || samples < 2) return {};
   return sampleLimitTrajectory(problem, limit, Eigen::VectorXd::LinSpaced(samples, 0.0, problem.tf));
 }
@@ -111,9 +113,7 @@ Trajectory sampleLimitTrajectory(const OptimalControlProblem& problem, const Lim
       out.Uplus(i, s) = K1(i) - K2(i) * v.qd(i);
       out.Uminus(i, s) = -K1(i) - K2(i) * v.qd(i);
       const double tol = 1e-6 * K1(i);
-      out.saturated(i, s) = v.U(i) >= out.Uplus(i, s) - tol    ? 1
-                            : v.U(i) <= out.Uminus(i, s) + tol ? -1
-                                                               : 0;
+      out.saturated(i, s) = v.U(i) >= out.Uplus(i, s) - tol ? 1 : v.U(i) <= out.Uminus(i, s) + tol ? -1 : 0;
     }
     out.payload.col(s) = system.payloadPosition(v.q);
     if (haveCostates) {

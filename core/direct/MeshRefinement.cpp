@@ -21,8 +21,8 @@ double weight(const Eigen::VectorXd& nodes, int j) {
 // The old interval holding t and σ within it.
 int locate(const Eigen::VectorXd& nodes, double t, double& sigma) {
   const int N = static_cast<int>(nodes.size()) - 1;
-  const int k = std::clamp(static_cast<int>(std::upper_bound(nodes.data(), nodes.data() + N, t) - nodes.data()) - 1,
-                           0, N - 1);
+  const int k = std::clamp(
+      static_cast<int>(std::upper_bound(nodes.data(), nodes.data() + N, t) - nodes.data()) - 1, 0, N - 1);
   sigma = (t - nodes(k)) / (nodes(k + 1) - nodes(k));
   return k;
 }
@@ -116,8 +116,8 @@ NlpMultipliers transferMultipliers(const NlpMultipliers& old, const Eigen::Vecto
       p2 = 2 * k0 + 2;
     }
     const double wNew = weight(newNodes, j);
-    auto carry = [&](const Eigen::VectorXd& from, int offsetOld, int offsetNew, int count, Eigen::VectorXd& to,
-                     int strideOld, int strideNew) {
+    auto carry = [&](const Eigen::VectorXd& from, int offsetOld, int offsetNew, int count,
+                     Eigen::VectorXd& to, int strideOld, int strideNew) {
       for (int r = 0; r < count; ++r) {
         double density = from(offsetOld + p * strideOld + r) / weight(oldNodes, p);
         if (p2 >= 0) density = 0.5 * (density + from(offsetOld + p2 * strideOld + r) / weight(oldNodes, p2));
@@ -137,7 +137,8 @@ NlpMultipliers transferMultipliers(const NlpMultipliers& old, const Eigen::Vecto
     for (int r = 0; r < 2 * n; ++r) {  // Hermite rows: ∝ h
       out.lambda(k1 * 4 * n + r) = ratio * old.lambda(k0 * 4 * n + r);
     }
-    for (int r = 2 * n; r < 4 * n; ++r) out.lambda(k1 * 4 * n + r) = old.lambda(k0 * 4 * n + r);  // Simpson rows
+    for (int r = 2 * n; r < 4 * n; ++r)
+      out.lambda(k1 * 4 * n + r) = old.lambda(k0 * 4 * n + r);  // Simpson rows
   }
   return out;
 }

@@ -100,8 +100,8 @@ TEST(LimitReplayKdl, ExportedTrajectoryReplaysThroughKdlAndAgreesWithTheReported
     for (int s = 0; s < sub; ++s) {
       auto u = [&](double w) { return ((1.0 - w) * csv.u[r] + w * csv.u[r + 1]).eval(); };
       const double w0 = static_cast<double>(s) / sub, w1 = (s + 1.0) / sub, wm = 0.5 * (w0 + w1);
-      const Eigen::VectorXd k1 = f(x, u(w0)), k2 = f(x + 0.5 * dt * k1, u(wm)), k3 = f(x + 0.5 * dt * k2, u(wm)),
-                            k4 = f(x + dt * k3, u(w1));
+      const Eigen::VectorXd k1 = f(x, u(w0)), k2 = f(x + 0.5 * dt * k1, u(wm)),
+                            k3 = f(x + 0.5 * dt * k2, u(wm)), k4 = f(x + dt * k3, u(w1));
       x += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
     }
     devQ = std::max(devQ, (x.head(n) - csv.q[r + 1]).cwiseAbs().maxCoeff());
@@ -109,8 +109,9 @@ TEST(LimitReplayKdl, ExportedTrajectoryReplaysThroughKdlAndAgreesWithTheReported
   }
   const direct::LimitReplayResult reported = direct::replayLimit(p, limit);
   ASSERT_TRUE(reported.ok) << reported.message;
-  std::printf("KDL + RK4 on the CSV: %.3g rad, %.3g rad/s; reported replay: %.3g rad, %.3g rad/s (%d intervals)\n",
-              devQ, devQd, reported.maxDeviationQ, reported.maxDeviationQd, limit.intervals);
+  std::printf(
+      "KDL + RK4 on the CSV: %.3g rad, %.3g rad/s; reported replay: %.3g rad, %.3g rad/s (%d intervals)\n",
+      devQ, devQd, reported.maxDeviationQ, reported.maxDeviationQd, limit.intervals);
   // The stated bound (docs/solvers.md): 1e-3 rad and 1e-2 rad/s on this arm.
   EXPECT_LT(devQ, 1e-3);
   EXPECT_LT(devQd, 1e-2);

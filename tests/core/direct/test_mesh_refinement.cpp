@@ -67,7 +67,8 @@ TEST(MeshRefinement, NonUniformTranscriptionMatchesCentralDifferences) {
     nlp.evaluate(xm.data());
     nlp.constraintValues(gm.data());
     const Eigen::VectorXd fd = (gp - gm) / (2.0 * step);
-    for (int r = 0; r < m; ++r) worstJ = std::max(worstJ, std::abs(fd(r) - J(r, c)) / (1.0 + std::abs(fd(r))));
+    for (int r = 0; r < m; ++r)
+      worstJ = std::max(worstJ, std::abs(fd(r) - J(r, c)) / (1.0 + std::abs(fd(r))));
     const double fdf = (nlp.objectiveValue(xp.data()) - nlp.objectiveValue(xm.data())) / (2.0 * step);
     worstGrad = std::max(worstGrad, std::abs(fdf - grad(c)));
   }
@@ -77,8 +78,10 @@ TEST(MeshRefinement, NonUniformTranscriptionMatchesCentralDifferences) {
   // differences of the gradient.
   const Eigen::VectorXd lambda = Eigen::VectorXd::Zero(m);
   Eigen::MatrixXd H1 = Eigen::MatrixXd::Zero(nv, nv), H0 = H1;
-  nlp.hessianEntries(x.data(), lambda.data(), [&](int r, int c, double v) { H1(r, c) += v; }, 1.0);
-  nlp.hessianEntries(x.data(), lambda.data(), [&](int r, int c, double v) { H0(r, c) += v; }, 0.0);
+  nlp.hessianEntries(
+      x.data(), lambda.data(), [&](int r, int c, double v) { H1(r, c) += v; }, 1.0);
+  nlp.hessianEntries(
+      x.data(), lambda.data(), [&](int r, int c, double v) { H0(r, c) += v; }, 0.0);
   double worstH = 0.0;
   Eigen::VectorXd gradP(nv), gradM(nv);
   for (int c = 0; c < nv; ++c) {
@@ -119,7 +122,7 @@ TEST(MeshRefinement, MultipliersCarryOverUnchangedWithoutASplit) {
   const Eigen::VectorXd finer = direct::splitIntervals(nodes, std::vector<bool>(N, true));
   const direct::NlpMultipliers half = direct::transferMultipliers(m, nodes, finer, n);
   for (int r = 0; r < 2 * n; ++r) {
-    EXPECT_NEAR(half.lambda(r), 0.5 * m.lambda(r), 1e-12);                      // interval 0, Hermite
+    EXPECT_NEAR(half.lambda(r), 0.5 * m.lambda(r), 1e-12);                    // interval 0, Hermite
     EXPECT_NEAR(half.lambda(4 * n + 2 * n + r), m.lambda(2 * n + r), 1e-12);  // interval 1, Simpson
   }
   EXPECT_NEAR(half.zL(0), 0.5 * m.zL(0), 1e-12);
