@@ -1,6 +1,7 @@
 # payload-cli (headless) and payload-studio (GUI). Thin: wiring only.
 add_executable(payload-cli cli_main.cpp cli/CliProject.cpp cli/Commands.cpp cli/SolveCommands.cpp cli/ModelCommand.cpp cli/LimitCommand.cpp cli/SweepCommand.cpp cli/MapCommand.cpp cli/LimitViolationsJson.cpp)
-target_link_libraries(payload-cli PRIVATE payload_core payload_warnings)
+find_package(nlohmann_json 3.10 REQUIRED)
+target_link_libraries(payload-cli PRIVATE payload_core nlohmann_json::nlohmann_json payload_warnings)
 
 if(PAYLOAD_BUILD_GUI)
   # The window as a library so the QtTests drive the same code the executable runs.
@@ -8,7 +9,7 @@ if(PAYLOAD_BUILD_GUI)
     MainWindow.cpp MainWindowFiles.cpp MainWindowRuns.cpp MainWindowSweep.cpp ProjectSession.cpp Autosave.cpp AtomicExport.cpp
     ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
   set_target_properties(payload_studio_app PROPERTIES AUTOMOC ON AUTORCC ON)
-  target_link_libraries(payload_studio_app PUBLIC payload_widgets PRIVATE payload_warnings)
+  target_link_libraries(payload_studio_app PUBLIC payload_widgets PRIVATE nlohmann_json::nlohmann_json payload_warnings)
 
   add_executable(payload-studio studio_main.cpp)
   target_link_libraries(payload-studio PRIVATE payload_studio_app payload_warnings)

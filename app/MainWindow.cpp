@@ -1,7 +1,9 @@
 #include "app/MainWindow.hpp"
 
-#include "core/Version.hpp"
+#include "core/base/Version.hpp"
 #include "core/bvp/BvpSolution.hpp"
+#include "core/io/ProjectOptions.hpp"
+#include "core/io/ProjectProblem.hpp"
 #include "core/ocp/JointLimits.hpp"
 #include "core/ocp/OptimalControlProblem.hpp"
 #include "widgets/ArmGeometry.hpp"

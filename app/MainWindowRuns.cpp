@@ -1,6 +1,7 @@
 // MainWindow: the maximum-payload searches (live and explicit) and the run overlays.
 #include "app/MainWindow.hpp"
 
+#include "core/io/ProjectOptions.hpp"
 #include "core/ocp/OptimalControlProblem.hpp"
 #include "widgets/ParameterPanel.hpp"
 #include "widgets/PathPlot.hpp"
@@ -245,7 +246,7 @@ void MainWindow::onSearchFinished(quint64 id, SearchKind kind, SearchResultPtr r
 
 QString MainWindow::runLabel(const Project& project, double mp) const {
   QStringList parts;
-  parts << (project.solver.costates == CostateFormulation::Exact ? tr("exact") : tr("paper"));
+  parts << QString::fromUtf8(toString(project.solver.costates).data());
   parts << tr("tf %1 s").arg(project.task.tf, 0, 'f', 2);
   parts << tr("mp %1 kg").arg(mp, 0, 'f', 2);
   // The keys changed from the project as opened (formulation, tf and mp are said above).

@@ -161,7 +161,7 @@ void MainWindow::loadSweepRun(const std::shared_ptr<const SweepPoint>& point) {
       tr("Loaded the sweep point %1 = %2 (%3 costates): mp_max = %4 kg")
           .arg(QString::fromStdString(point->key))
           .arg(point->value, 0, 'g', 6)
-          .arg(point->formulation == CostateFormulation::Exact ? tr("exact") : tr("paper"))
+          .arg(QString::fromUtf8(toString(point->formulation).data()))
           .arg(point->outcome.mpMax, 0, 'f', 3),
       10000);
 }

@@ -1,6 +1,7 @@
 #include "app/ProjectSession.hpp"
 
 #include "core/io/AtomicFile.hpp"
+#include "core/io/ProjectProblem.hpp"
 #include "core/model/UrdfLoader.hpp"
 #include "core/ocp/OptimalControlProblem.hpp"
 

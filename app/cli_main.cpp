@@ -1,6 +1,6 @@
 // payload-cli: the headless command-line interface.
 #include "app/cli/Commands.hpp"
-#include "core/Version.hpp"
+#include "core/base/Version.hpp"
 
 #include <cstdio>
 #include <exception>

@@ -1,27 +1,24 @@
-# payload_core: everything numerical. No Qt here.
+# core/: everything numerical, no Qt. One static library per area; each links only the areas
+# below it (docs/architecture.md "Layers"), and payload_core links them all.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
-add_library(payload_core Version.cpp)
-# Each area lists its own sources (target_sources) in its own CMakeLists.txt.
-add_subdirectory(model)
-add_subdirectory(dynamics)
-add_subdirectory(bvp)
-add_subdirectory(io)
-add_subdirectory(ocp)
-add_subdirectory(sim)
-add_subdirectory(direct)
+include(PayloadLayers)
+# Bottom up; USES names the areas directly below (their own uses come with them).
+payload_layer(base)
+payload_layer(model USES base)
+payload_layer(dynamics USES model)
+payload_layer(bvp USES base)
+payload_layer(ocp USES dynamics bvp)
+payload_layer(direct USES ocp)
+payload_layer(sim USES ocp)
+payload_layer(io USES direct sim)
 
-target_include_directories(payload_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(payload_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
-target_compile_definitions(payload_core PRIVATE PAYLOAD_VERSION="${PROJECT_VERSION}")
-target_link_libraries(payload_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-    SUNDIALS::cvodes_shared SUNDIALS::kinsol_shared SUNDIALS::nvecserial_shared
-    SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixdense_shared
-    SUNDIALS::sunlinsoldense_shared
-  PRIVATE payload_warnings ${urdfdom_LIBRARIES} assimp::assimp)
-set_target_properties(payload_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# What tests, widgets and the apps link: every area, and the source tree's include root
+# (for app/, widgets/, tests/ headers).
+add_library(payload_core INTERFACE)
+target_include_directories(payload_core INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(payload_core INTERFACE payload_io)

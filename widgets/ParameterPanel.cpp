@@ -18,12 +18,20 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string_view>
 
 namespace payload::widgets {
 
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
+
+// A formulation's or method's name (core/ocp/Formulation.hpp) as the combo box's item data.
+template <typename E>
+QString nameOf(E value) {
+  const std::string_view name = toString(value);
+  return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+}
 
 // Slider span (decades) of each weight; the entry takes values beyond it.
 struct WeightRange {
@@ -263,15 +271,15 @@ void ParameterPanel::setProject(const Project& project, const RobotModel& model)
   auto* solver = new QGroupBox(tr("Solver"));
   auto* sf = new QFormLayout(solver);
   formulation_ = new QComboBox;
-  formulation_->addItem(tr("paper (Eq. 20, ∂H/∂X at fixed U)"), QStringLiteral("paper"));
-  formulation_->addItem(tr("exact (with the active bound's ∂U±/∂X)"), QStringLiteral("exact"));
-  formulation_->setCurrentIndex(project.solver.costates == CostateFormulation::Exact ? 1 : 0);
+  formulation_->addItem(tr("paper (Eq. 20, ∂H/∂X at fixed U)"), nameOf(CostateFormulation::Paper));
+  formulation_->addItem(tr("exact (with the active bound's ∂U±/∂X)"), nameOf(CostateFormulation::Exact));
+  formulation_->setCurrentIndex(formulation_->findData(nameOf(project.solver.costates)));
   connect(formulation_, &QComboBox::currentIndexChanged, this, [this] { emit changed(false); });
   sf->addRow(tr("Costates"), formulation_);
   method_ = new QComboBox;
-  method_->addItem(tr("collocation"), QStringLiteral("collocation"));
-  method_->addItem(tr("multiple shooting (CVODES)"), QStringLiteral("shooting"));
-  method_->setCurrentIndex(project.solver.method == SolverMethod::Shooting ? 1 : 0);
+  method_->addItem(tr("collocation"), nameOf(SolverMethod::Collocation));
+  method_->addItem(tr("multiple shooting (CVODES)"), nameOf(SolverMethod::Shooting));
+  method_->setCurrentIndex(method_->findData(nameOf(project.solver.method)));
   method_->setToolTip(
       tr("The BVP method: collocation (fast, the default) or multiple shooting "
          "(slower, more accurate at the same tolerance; a cross-check)"));
@@ -331,14 +339,14 @@ Project ParameterPanel::apply(Project p) const {
     }
   }
   if (formulation_)
-    p.solver.costates = formulation_->currentData().toString() == "exact" ? CostateFormulation::Exact
-                                                                          : CostateFormulation::Paper;
+    p.solver.costates = parseCostateFormulation(formulation_->currentData().toString().toStdString())
+                            .value_or(CostateFormulation::Paper);
   if (jointPosition_) p.constraints.jointPosition = jointPosition_->isChecked();
   if (jointVelocity_) p.constraints.jointVelocity = jointVelocity_->isChecked();
   if (torque_) p.constraints.torque = torque_->isChecked();
   if (method_)
     p.solver.method =
-        method_->currentData().toString() == "shooting" ? SolverMethod::Shooting : SolverMethod::Collocation;
+        parseSolverMethod(method_->currentData().toString().toStdString()).value_or(SolverMethod::Collocation);
   return p;
 }
 

@@ -1,6 +1,8 @@
 #include "widgets/SweepRunner.hpp"
 
 #include "core/direct/LimitTrajectory.hpp"
+#include "core/io/ProjectOptions.hpp"
+#include "core/io/ProjectProblem.hpp"
 #include "core/ocp/OcpResult.hpp"
 
 #include <QThread>

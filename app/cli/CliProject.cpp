@@ -1,5 +1,7 @@
 #include "app/cli/CliProject.hpp"
 
+#include "core/io/ProjectProblem.hpp"
+
 #include <cstdio>
 
 namespace payload::cli {

@@ -7,6 +7,7 @@
 #include "core/direct/LimitTrajectory.hpp"
 #include "core/direct/ParameterSweep.hpp"
 #include "core/io/AtomicFile.hpp"
+#include "core/io/ProjectOptions.hpp"
 #include "core/io/TrajectoryCsv.hpp"
 #include "core/model/UrdfLoader.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"

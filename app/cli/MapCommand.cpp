@@ -1,9 +1,10 @@
 #include "app/cli/MapCommand.hpp"
 
 #include "app/cli/CliProject.hpp"
+#include "core/base/InputLimits.hpp"
 #include "core/direct/DirectLimit.hpp"
 #include "core/io/AtomicFile.hpp"
-#include "core/io/InputLimits.hpp"
+#include "core/io/ProjectOptions.hpp"
 #include "core/model/PlanarInverseKinematics.hpp"
 #include "core/ocp/OcpResult.hpp"
 #include "core/ocp/PayloadMap.hpp"

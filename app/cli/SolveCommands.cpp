@@ -10,6 +10,7 @@
 #include "core/dynamics/DynamicsWorkspace.hpp"
 #include "core/io/AtomicFile.hpp"
 #include "core/io/Project.hpp"
+#include "core/io/ProjectOptions.hpp"
 #include "core/io/TrajectoryCsv.hpp"
 #include "core/model/UrdfLoader.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
@@ -105,9 +106,7 @@ json statsJson(const OcpResult& r) {
           {"continuation_steps", r.continuationSteps}};
 }
 
-const char* methodName(SolverMethod method) {
-  return method == SolverMethod::Shooting ? "shooting" : "collocation";
-}
+std::string methodName(SolverMethod method) { return std::string(toString(method)); }
 
 // The open-loop replay of a solution's torque profile (core/sim): Eq. 26 at the replayed
 // X(tf) and the largest deviation from the BVP trajectory (rad or rad/s), null when the
@@ -214,7 +213,7 @@ int solveBody(const SolveArguments& a) {
     json j = {{"status", ok ? "converged" : bvp::statusName(r.bvp.status)},
               {"message", r.bvp.message},
               {"mp", l.problem.mp},
-              {"costates", l.project.solver.costates == CostateFormulation::Exact ? "exact" : "paper"},
+              {"costates", std::string(toString(l.project.solver.costates))},
               {"time_s", r.time_s}};
     j.update(statsJson(r));
     j["method"] = methodName(l.project.solver.method);
@@ -281,7 +280,7 @@ int maxPayloadBody(const SolveArguments& a) {
               {"message", result.message},
               {"mp_max", result.found ? json(result.mpMax) : json(nullptr)},
               {"accepted", result.accepted},
-              {"costates", s.costates == CostateFormulation::Exact ? "exact" : "paper"},
+              {"costates", std::string(toString(s.costates))},
               {"solves", result.solves},
               {"failed_solves", result.failedSolves},
               {"newton_iterations", result.newtonIterations},

@@ -5,6 +5,7 @@
 #include "app/cli/LimitCommand.hpp"
 #include "core/direct/ParameterSweep.hpp"
 #include "core/io/AtomicFile.hpp"
+#include "core/io/ProjectOptions.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -74,7 +75,8 @@ SweepArguments parse(const Arguments& args) {
     else if (a == "--costates") {
       out.costates = splitList(value("--costates"), "--costates");
       for (const auto& c : out.costates)
-        if (c != "paper" && c != "exact") throw UsageError("--costates: '" + c + "' is not paper or exact");
+        if (!parseCostateFormulation(c))
+          throw UsageError("--costates: '" + c + "' is not " + joinNames(kCostateFormulationNames));
     } else if (a == "--csv")
       out.csv = value("--csv");
     else if (a == "--json")
@@ -137,7 +139,7 @@ int body(const SweepArguments& a) {
       job.limitOptions.timeCap = l.project.solver.searchTimeCap;
       jobs.push_back(job);
       jobValue.push_back(v);
-      jobCostates.push_back(l.project.solver.costates == CostateFormulation::Exact ? "exact" : "paper");
+      jobCostates.push_back(std::string(toString(l.project.solver.costates)));
     }
   }
   const int threads =

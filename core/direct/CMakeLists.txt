@@ -1,7 +1,7 @@
 # Direct transcription (Hermite–Simpson) of the maximum-payload problem, solved by IPOPT.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET GLOBAL ipopt)
-target_sources(payload_core PRIVATE
+target_sources(payload_direct PRIVATE
   DirectLimit.cpp
   DirectSeed.cpp
   HermiteSimpsonNlp.cpp
@@ -10,4 +10,4 @@ target_sources(payload_core PRIVATE
   ParameterSweep.cpp
   SearchEnd.cpp
 )
-target_link_libraries(payload_core PRIVATE PkgConfig::IPOPT)
+target_link_libraries(payload_direct PRIVATE PkgConfig::IPOPT)

@@ -1,6 +1,5 @@
 #include "core/direct/ParameterSweep.hpp"
 
-#include "core/io/Project.hpp"
 #include "core/ocp/OcpResult.hpp"
 
 #include <algorithm>

@@ -17,8 +17,6 @@
 
 namespace payload {
 
-struct SolverSettings;
-
 namespace direct {
 
 using payload::parallelFor;  // core/ocp/ParallelFor.hpp

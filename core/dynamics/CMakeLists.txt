@@ -1,5 +1,5 @@
-# Rigid-body dynamics templated on the scalar (issue 3).
-target_sources(payload_core PRIVATE
+# Rigid-body dynamics templated on the scalar.
+target_sources(payload_dynamics PRIVATE
   ChainConstants.cpp
   PlanarChain.cpp
   Kinematics.cpp

@@ -1,7 +1,7 @@
 #include "core/io/Project.hpp"
 
-#include "core/io/InputLimits.hpp"
-#include "core/io/Utf8.hpp"
+#include "core/base/InputLimits.hpp"
+#include "core/base/Utf8.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -42,8 +42,8 @@ const json& defaults() {
       {"weights", {{"W1", 0.0}, {"W2", 0.0}, {"R", 1e-5}, {"Wp", 1.0}, {"Wv", 1.0}}},
       {"payload", {{"mp", 0.0}}},
       {"solver",
-       {{"method", "collocation"},
-        {"costates", "paper"},
+       {{"method", std::string(toString(SolverSettings{}.method))},
+        {"costates", std::string(toString(SolverSettings{}.costates))},
         {"tol", 1e-3},
         {"absTol", 1e-6},
         {"epsilon", 1e-3},
@@ -193,6 +193,17 @@ E oneOf(const json& value, const std::string& key, const std::string& source, co
   fail(source, key, std::string("must be \"") + first + "\" or \"" + second + "\", got \"" + given + "\"");
 }
 
+// One of a table's names (core/ocp/Formulation.hpp), else the message listing them all:
+// must be "a" or "b" (or "a", "b" or "c").
+template <typename E, size_t N>
+E named(const json& value, const std::string& key, const std::string& source,
+        const std::array<std::pair<E, std::string_view>, N>& names) {
+  const std::string given = text(value, key, source);
+  for (const auto& [v, name] : names)
+    if (name == given) return v;
+  fail(source, key, "must be " + joinNames(names, "\"") + ", got \"" + given + "\"");
+}
+
 WeightSpec weight(const json& value, const std::string& key, const std::string& source) {
   WeightSpec spec;
   if (value.is_number()) {
@@ -309,12 +320,10 @@ Project fromDocument(const json& d, const std::string& baseDirectory, const std:
 
   const json& s = d["solver"];
   SolverSettings& solver = p.solver;
-  solver.method = oneOf(s["method"], "solver.method", source, "collocation", SolverMethod::Collocation, "shooting",
-                        SolverMethod::Shooting);
+  solver.method = named(s["method"], "solver.method", source, kSolverMethodNames);
   solver.dynamics =
       oneOf(s["dynamics"], "solver.dynamics", source, "auto", DynamicsKernel::Auto, "spatial", DynamicsKernel::Spatial);
-  solver.costates = oneOf(s["costates"], "solver.costates", source, "paper", CostateFormulation::Paper, "exact",
-                          CostateFormulation::Exact);
+  solver.costates = named(s["costates"], "solver.costates", source, kCostateFormulationNames);
   solver.tol = positive(s["tol"], "solver.tol", source);
   solver.absTol = positive(s["absTol"], "solver.absTol", source);
   solver.epsilon = positive(s["epsilon"], "solver.epsilon", source);
@@ -443,8 +452,8 @@ std::string projectToJson(const Project& p) {
                   {"Wv", weightToJson(p.weights.Wv)}};
   d["payload"]["mp"] = p.mp;
   const SolverSettings& s = p.solver;
-  d["solver"] = {{"method", s.method == SolverMethod::Shooting ? "shooting" : "collocation"},
-                 {"costates", s.costates == CostateFormulation::Exact ? "exact" : "paper"},
+  d["solver"] = {{"method", std::string(toString(s.method))},
+                 {"costates", std::string(toString(s.costates))},
                  {"tol", s.tol},
                  {"absTol", s.absTol},
                  {"epsilon", s.epsilon},

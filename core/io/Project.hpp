@@ -7,6 +7,7 @@
 
 #include "core/model/DynamicsKernel.hpp"
 #include "core/model/JointConstraints.hpp"
+#include "core/ocp/Formulation.hpp"
 
 #include <Eigen/Core>
 
@@ -21,9 +22,6 @@ class ProjectError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-enum class CostateFormulation { Paper, Exact };
-enum class SolverMethod { Collocation, Shooting };
 
 struct MotorEntry {
   double stallTorque = 0.0;   // τs, N·m (revolute) or N (prismatic)

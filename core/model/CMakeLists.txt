@@ -1,4 +1,4 @@
-target_sources(payload_core PRIVATE
+target_sources(payload_model PRIVATE
   PlanarTwoLink.cpp
   PlanarInverseKinematics.cpp
   UrdfLoader.cpp
@@ -8,6 +8,9 @@ target_sources(payload_core PRIVATE
   MeshDae.cpp
   MeshObj.cpp
 )
+target_link_libraries(payload_model PUBLIC Eigen3::Eigen)
 # TinyXML (urdfdom's own XML parser): the URDF loader checks the joint tree before urdfdom builds it.
 find_library(PAYLOAD_TINYXML tinyxml REQUIRED)
-target_link_libraries(payload_core PRIVATE ${PAYLOAD_TINYXML})
+# urdfdom parses the URDF, Assimp reads COLLADA meshes: neither appears in a header.
+target_include_directories(payload_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(payload_model PRIVATE ${urdfdom_LIBRARIES} assimp::assimp ${PAYLOAD_TINYXML})

@@ -5,7 +5,7 @@
 // the frame of the moving body each link was merged into. A mesh that cannot be used is a
 // warning and a fallback shape, never an exception.
 
-#include "core/io/InputLimits.hpp"
+#include "core/base/InputLimits.hpp"
 #include "core/model/RobotModel.hpp"
 
 #include <Eigen/Core>
@@ -31,7 +31,7 @@ struct LinkVisual {
   TriangleMesh mesh;
 };
 
-// kMaxMeshVertices (per file; above: warning + fallback) and kMaxMeshBytes: core/io/InputLimits.hpp.
+// kMaxMeshVertices (per file; above: warning + fallback) and kMaxMeshBytes: core/base/InputLimits.hpp.
 
 // All visuals of the links of `model`'s chain (and their fixed subtrees). `package://NAME/...`
 // resolves against NAME under each packageSearchPath entry, then against the URDF's ancestor

@@ -1,6 +1,6 @@
 #include "core/model/MeshDae.hpp"
 
-#include "core/io/Utf8.hpp"
+#include "core/base/Utf8.hpp"
 
 #include <tinyxml.h>
 

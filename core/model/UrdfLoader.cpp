@@ -1,7 +1,7 @@
 #include "core/model/UrdfLoader.hpp"
 
-#include "core/io/InputLimits.hpp"
-#include "core/io/Utf8.hpp"
+#include "core/base/InputLimits.hpp"
+#include "core/base/Utf8.hpp"
 
 #include <console_bridge/console.h>
 #include <tinyxml.h>

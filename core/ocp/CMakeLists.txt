@@ -1,10 +1,9 @@
-target_sources(payload_core PRIVATE
+target_sources(payload_ocp PRIVATE
   HamiltonianSystem.cpp
   JointLimits.cpp
   MaxPayloadSearch.cpp
   OcpResult.cpp
   OcpSolver.cpp
-  OptimalControlProblem.cpp
   ParallelFor.cpp
   PayloadMap.cpp
   SpatialInverseKinematics.cpp

@@ -1,7 +1,5 @@
 #include "core/ocp/MaxPayloadSearch.hpp"
 
-#include "core/io/Project.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -118,18 +116,6 @@ double payloadSensitivity(const OcpResult& before, const OcpResult& after) {
     }
   }
   return worst / std::abs(span);
-}
-
-PayloadSearchOptions payloadSearchOptionsFrom(const SolverSettings& s) {
-  PayloadSearchOptions options;
-  options.mpMin = s.mpMin;
-  options.step = s.step;
-  options.accuracy = s.payloadAccuracy;
-  options.epsilon = s.epsilon;
-  options.timeCap = s.searchTimeCap;
-  options.failFast = s.searchFailFast;
-  options.solve = solveOptionsFrom(s);
-  return options;
 }
 
 PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,

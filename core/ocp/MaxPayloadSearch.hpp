@@ -89,7 +89,4 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem, const P
 // σ between two solutions of the same arm (see above), 1/kg; NaN when it cannot be formed.
 double payloadSensitivity(const OcpResult& before, const OcpResult& after);
 
-// The search a project's solver settings describe (mp_min, step, e, ε, time caps, solve options).
-PayloadSearchOptions payloadSearchOptionsFrom(const SolverSettings& settings);
-
 }  // namespace payload

@@ -4,7 +4,6 @@
 #include "core/bvp/ShootingSolver.hpp"
 #include "core/dynamics/DynamicsWorkspace.hpp"
 #include "core/dynamics/ForwardDynamics.hpp"
-#include "core/io/Project.hpp"
 #include "core/model/RobotModel.hpp"
 #include "core/ocp/HamiltonianSystem.hpp"
 
@@ -283,21 +282,6 @@ class Attempts {
 };
 
 }  // namespace
-
-OcpSolveOptions solveOptionsFrom(const SolverSettings& s) {
-  OcpSolveOptions o;
-  o.method = s.method;
-  o.shootingSegments = s.shootingSegments;
-  o.tol = s.tol;
-  o.absTol = s.absTol;
-  o.nodeCap = s.nodeCap;
-  o.initialNodes = s.initialNodes;
-  o.maxNewtonIterations = s.maxNewtonIterations;
-  o.timeCap = s.timeCap;
-  o.continuation = s.continuation;
-  o.threads = s.threads;
-  return o;
-}
 
 std::string nonFiniteValue(const OptimalControlProblem& p) {
   const std::string prefix = "non-finite value in the problem: ";

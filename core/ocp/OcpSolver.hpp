@@ -69,9 +69,6 @@ struct OcpSolveOptions {
   SeedProvider seed;  // the last attempt of solveOcp when set (stage "direct")
 };
 
-struct SolverSettings;
-OcpSolveOptions solveOptionsFrom(const SolverSettings& settings);
-
 OcpResult solveOcp(const OptimalControlProblem& problem, const OcpSolveOptions& options,
                    const OcpResult* warm = nullptr);
 

@@ -7,15 +7,13 @@
 //   X(0), X(tf) fixed                                                              (Eq. 25)
 //   U− ≤ U ≤ U+, U± = ±K1 − K2 X2, K1 = τs, K2 = τs/ωm                             (Eq. 11, 24)
 
-#include "core/io/Project.hpp"
 #include "core/model/JointConstraints.hpp"
 #include "core/model/RobotModel.hpp"
+#include "core/ocp/Formulation.hpp"
 
 #include <Eigen/Core>
 
 #include <memory>
-#include <string>
-#include <vector>
 
 namespace payload {
 
@@ -45,25 +43,6 @@ struct OptimalControlProblem {
   Eigen::VectorXd K2() const { return (stallTorque * torqueScale).cwiseQuotient(noLoadSpeed * speedScale); }
 };
 
-// The problem a project describes, for its loaded model. Motors missing from the project
-// take τs from the URDF's <limit effort> and ωm from <limit velocity>; each such joint is
-// named in `log`. ProjectError naming the key for anything that does not fit the arm.
-OptimalControlProblem problemFromProject(const Project& project, std::shared_ptr<const RobotModel> model,
-                                         std::vector<std::string>* log = nullptr);
-
-// A project file with overrides ("KEY=VALUE"), its URDF loaded as the project says, and
-// the problem they describe: what payload-cli and the tests load. Throws ProjectError or
-// ModelError naming the key, file, link or joint.
-// The loader options a project asks for: tip link, payload point, gravity and the positions
-// of joints off the chain (model.lockedJoints, degrees for revolute joints).
-struct UrdfOptions;
-UrdfOptions urdfOptionsFromProject(const Project& project);
-
-struct LoadedProblem {
-  Project project;
-  OptimalControlProblem problem;
-  std::vector<std::string> log;  // notes, e.g. motors taken from URDF limits
-};
-LoadedProblem loadProblemFile(const std::string& projectPath, const std::vector<std::string>& overrides = {});
+// The problem a project file describes: core/io/ProjectProblem.hpp.
 
 }  // namespace payload

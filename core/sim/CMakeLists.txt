@@ -1,3 +1,3 @@
-target_sources(payload_core PRIVATE
+target_sources(payload_sim PRIVATE
   OpenLoopReplay.cpp
 )

@@ -8,7 +8,7 @@ if(PAYLOAD_FUZZ)
   find_package(assimp REQUIRED)
   find_package(nlohmann_json 3.10 REQUIRED)
   add_library(payload_fuzz_core STATIC
-    ${PROJECT_SOURCE_DIR}/core/io/InputLimits.cpp
+    ${PROJECT_SOURCE_DIR}/core/base/InputLimits.cpp
     ${PROJECT_SOURCE_DIR}/core/io/Project.cpp
     ${PROJECT_SOURCE_DIR}/core/model/Mesh.cpp
     ${PROJECT_SOURCE_DIR}/core/model/MeshStl.cpp

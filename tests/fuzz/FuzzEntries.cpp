@@ -1,6 +1,6 @@
 #include "tests/fuzz/FuzzEntries.hpp"
 
-#include "core/io/InputLimits.hpp"
+#include "core/base/InputLimits.hpp"
 #include "core/io/Project.hpp"
 #include "core/model/Mesh.hpp"
 #include "core/model/UrdfLoader.hpp"

@@ -6,6 +6,8 @@
 #include "tests/support/LoadProblem.hpp"
 
 #include "core/io/Project.hpp"
+#include "core/io/ProjectOptions.hpp"
+#include "core/io/ProjectProblem.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 
 #include <gtest/gtest.h>

@@ -6,7 +6,8 @@ target_include_directories(recovery_child PRIVATE ${PROJECT_SOURCE_DIR})
 
 find_package(Qt6 REQUIRED COMPONENTS Core)
 add_executable(studio_recovery_tests test_recovery.cpp)
-target_link_libraries(studio_recovery_tests PRIVATE payload_core Qt6::Core GTest::gtest_main payload_warnings)
+find_package(nlohmann_json 3.10 REQUIRED)
+target_link_libraries(studio_recovery_tests PRIVATE payload_core nlohmann_json::nlohmann_json Qt6::Core GTest::gtest_main payload_warnings)
 target_include_directories(studio_recovery_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(studio_recovery_tests PRIVATE PAYLOAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            RECOVERY_CHILD="$<TARGET_FILE:recovery_child>")

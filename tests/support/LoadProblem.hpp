@@ -2,6 +2,7 @@
 
 // Loads a project file of models/ into an OptimalControlProblem, as payload-cli does.
 
+#include "core/io/ProjectProblem.hpp"
 #include "core/ocp/OptimalControlProblem.hpp"
 
 #include <string>

@@ -5,6 +5,8 @@
 
 #include "app/MainWindow.hpp"
 #include "core/io/Project.hpp"
+#include "core/io/ProjectOptions.hpp"
+#include "core/io/ProjectProblem.hpp"
 #include "core/model/UrdfLoader.hpp"
 #include "core/ocp/OcpSolver.hpp"
 #include "core/ocp/OptimalControlProblem.hpp"

@@ -6,6 +6,7 @@
 #include "StudioTestSupport.hpp"
 
 #include "core/direct/DirectLimit.hpp"
+#include "core/io/ProjectOptions.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "widgets/SweepPanel.hpp"
 #include "widgets/SweepPlot.hpp"

@@ -7,6 +7,8 @@
 #include "core/direct/DirectLimit.hpp"
 #include "core/direct/DirectSeed.hpp"
 #include "core/direct/SearchEnd.hpp"
+#include "core/io/ProjectOptions.hpp"
+#include "core/io/ProjectProblem.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "tests/support/LoadProblem.hpp"
 

@@ -5,6 +5,7 @@
 #include "core/direct/DirectLimit.hpp"
 #include "core/direct/HermiteSimpsonNlp.hpp"
 #include "core/direct/ParameterSweep.hpp"
+#include "core/io/ProjectOptions.hpp"
 #include "core/ocp/JointLimits.hpp"
 #include "core/ocp/OcpResult.hpp"
 #include "tests/support/LoadProblem.hpp"

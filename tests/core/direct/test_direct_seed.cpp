@@ -5,6 +5,8 @@
 
 #include "core/direct/DirectSeed.hpp"
 #include "core/direct/HermiteSimpsonNlp.hpp"
+#include "core/io/ProjectOptions.hpp"
+#include "core/io/ProjectProblem.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "core/ocp/OcpSolver.hpp"
 #include "tests/support/LoadProblem.hpp"

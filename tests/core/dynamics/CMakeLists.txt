@@ -10,6 +10,10 @@ payload_add_gtest(core_dynamics_tests core
   test_planar_kernel.cpp
   test_rnea_adjoint.cpp
 )
+# The energy test integrates the forward dynamics with CVODES itself.
+find_package(SUNDIALS REQUIRED)
+target_link_libraries(core_dynamics_tests PRIVATE
+  SUNDIALS::cvodes_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 
 # orocos-kdl as an independent peer (test-only dependency, never linked into payload_core).
 # Not with PAYLOAD_ARCH: Debian's libkdl is built for the default instruction set, and its

@@ -10,6 +10,8 @@
 #include "core/bvp/CollocationSolver.hpp"
 #include "core/bvp/ShootingSolver.hpp"
 #include "core/direct/DirectLimit.hpp"
+#include "core/io/ProjectOptions.hpp"
+#include "core/io/ProjectProblem.hpp"
 #include "core/ocp/HamiltonianSystem.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "core/ocp/OcpSolver.hpp"

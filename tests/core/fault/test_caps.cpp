@@ -7,6 +7,8 @@
 
 #include "core/direct/DirectLimit.hpp"
 #include "core/io/Project.hpp"
+#include "core/io/ProjectOptions.hpp"
+#include "core/io/ProjectProblem.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "core/ocp/OcpSolver.hpp"
 

@@ -1,8 +1,8 @@
-// Input caps (core/io/InputLimits.hpp, docs/reliability.md "Limits"): a URDF or project file
+// Input caps (core/base/InputLimits.hpp, docs/reliability.md "Limits"): a URDF or project file
 // over its size cap, a chain of more than kMaxChainJoints joints, a URDF of more than
 // kMaxUrdfLinks links, a mesh over its size or vertex cap are refused with a message naming
 // the file and the cap. Oversize files are made sparse in a temporary folder (no disk used).
-#include "core/io/InputLimits.hpp"
+#include "core/base/InputLimits.hpp"
 #include "core/io/Project.hpp"
 #include "core/model/Mesh.hpp"
 #include "core/model/UrdfLoader.hpp"

@@ -3,6 +3,8 @@
 // solver setting.
 
 #include "core/io/Project.hpp"
+#include "core/io/ProjectOptions.hpp"
+#include "core/io/ProjectProblem.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "core/ocp/OptimalControlProblem.hpp"
 

@@ -3,6 +3,7 @@
 // CSV. The two-link arm of models/twolink: L1 = L2 = 1 m, shoulder at the origin, both joints
 // about −y, so the payload point is (cos q1 + cos(q1 + q2), 0, sin q1 + sin(q1 + q2)) m.
 
+#include "core/io/ProjectOptions.hpp"
 #include "core/model/PlanarInverseKinematics.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "core/ocp/PayloadMap.hpp"

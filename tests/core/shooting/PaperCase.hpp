@@ -4,6 +4,8 @@
 // with the project's solver settings.
 
 #include "core/io/Project.hpp"
+#include "core/io/ProjectOptions.hpp"
+#include "core/io/ProjectProblem.hpp"
 #include "core/model/UrdfLoader.hpp"
 #include "core/ocp/OcpSolver.hpp"
 #include "core/ocp/OptimalControlProblem.hpp"

@@ -1,4 +1,4 @@
-#include "core/ocp/OptimalControlProblem.hpp"
+#include "core/io/ProjectProblem.hpp"
 
 #include "core/model/UrdfLoader.hpp"
 

@@ -1,4 +1,4 @@
-#include "core/io/InputLimits.hpp"
+#include "core/base/InputLimits.hpp"
 
 #include <filesystem>
 #include <system_error>

@@ -1,4 +1,4 @@
-#include "core/Version.hpp"
+#include "core/base/Version.hpp"
 
 namespace payload {
 

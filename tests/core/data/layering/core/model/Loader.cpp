@@ -1,0 +1,4 @@
+#include "core/base/Limits.hpp"
+#include "core/model/Loader.hpp"
+
+#include "core/io/Project.hpp"
