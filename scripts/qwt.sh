@@ -57,7 +57,15 @@ if ! have_tarball; then
   uri=$(debian_archive_uri)
   [ -n "$uri" ] || fail_fetch "no Debian archive found in the apt sources"
   echo "qwt: reading the unstable suite's source index" >&2
-  debian_source_lists "$deps/apt" "$uri" unstable || fail_fetch "apt-get update of the private source list failed"
+  # --no-valid-until: a mirror that is a dated snapshot (common behind company proxies) serves
+  # a Release file past its Valid-Until date, and apt-get update refuses it as "expired". The
+  # date check guards against being served an old index; here the index is only used to find
+  # the tarball's URL, and the tarball itself must match the SHA-256 pinned above (apt-helper
+  # and have_tarball check it), so an old or replayed index cannot change what is built. The
+  # signature of the Release file is still checked. Only this private list is affected: the
+  # system's apt sources and state are not touched.
+  debian_source_lists --no-valid-until "$deps/apt" "$uri" unstable \
+    || fail_fetch "apt-get update of the private source list failed"
   src_uri=$(apt-get "${debian_apt_options[@]}" --print-uris source "qwt=$version-*" 2>/dev/null \
             | grep -o "'[^']*$tarball_name'" | tr -d "'" | head -n 1 || true)
   if [ -z "$src_uri" ]; then

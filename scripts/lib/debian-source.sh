@@ -19,9 +19,16 @@ debian_archive_uri() {
   echo "$uri"
 }
 
-# debian_source_lists DIR URI SUITE...: a private deb-src list for SUITE... of URI in DIR,
-# updated; sets the array `debian_apt_options` for apt-get calls that use it.
+# debian_source_lists [--no-valid-until] DIR URI SUITE...: a private deb-src list for
+# SUITE... of URI in DIR, updated; sets the array `debian_apt_options` for apt-get calls that
+# use it. --no-valid-until accepts a Release file past its Valid-Until date (a dated snapshot
+# mirror), for these lists only: for a caller whose download is pinned by its own checksum.
 debian_source_lists() {
+  local valid_until=()
+  if [ "${1:-}" = --no-valid-until ]; then
+    valid_until=(-o "Acquire::Check-Valid-Until=false")
+    shift
+  fi
   local dir="$1" uri="$2" suite
   shift 2
   rm -rf "$dir" || return 1
@@ -32,6 +39,7 @@ debian_source_lists() {
       || return 1
   done
   debian_apt_options=(-o "Dir::Etc::SourceList=$dir/sources.list" -o "Dir::Etc::SourceParts=$dir/sources.list.d"
-                      -o "Dir::State::Lists=$dir/lists" -o "Dir::Cache=$dir/cache" -o "Debug::NoLocking=1")
+                      -o "Dir::State::Lists=$dir/lists" -o "Dir::Cache=$dir/cache" -o "Debug::NoLocking=1"
+                      "${valid_until[@]}")
   apt-get "${debian_apt_options[@]}" -q update >&2
 }
