@@ -1,5 +1,6 @@
 payload_add_gtest(core_io_tests core
   test_project.cpp
+  test_shipped_models.cpp
 )
 # Size, joint, link and vertex caps and the fuzz findings turned into tests.
 payload_add_gtest(core_input_tests core
