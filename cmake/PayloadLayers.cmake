@@ -9,7 +9,7 @@
 # "undefined reference" at build time, even one made through a hand-written declaration.
 #
 # The global property PAYLOAD_LAYERS lists NAME:USES,... bottom up, for the include-graph
-# test (tests/core/layering).
+# test layering.includes (tests/core/CMakeLists.txt).
 
 set_property(GLOBAL PROPERTY PAYLOAD_LAYERS "")
 
