@@ -2,6 +2,8 @@
 
 #include "core/direct/DirectLimit.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
+#include "core/io/ProjectOptions.hpp"
+#include "core/io/ProjectProblem.hpp"
 #include "core/ocp/OcpResult.hpp"
 
 #include <QThread>

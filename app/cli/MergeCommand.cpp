@@ -3,7 +3,7 @@
 #include "app/cli/CliProject.hpp"
 #include "app/cli/Shard.hpp"
 #include "core/io/AtomicFile.hpp"
-#include "core/io/InputLimits.hpp"
+#include "core/base/InputLimits.hpp"
 #include "core/ocp/PayloadMap.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,7 +1,7 @@
 #include "app/cli/Shard.hpp"
 
 #include "app/cli/CliProject.hpp"
-#include "core/io/InputLimits.hpp"
+#include "core/base/InputLimits.hpp"
 
 #include <cstdint>
 #include <cstdio>

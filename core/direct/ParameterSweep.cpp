@@ -1,7 +1,6 @@
 #include "core/direct/ParameterSweep.hpp"
 
 #include "core/direct/DirectSeed.hpp"
-#include "core/io/Project.hpp"
 #include "core/ocp/OcpResult.hpp"
 
 #include <algorithm>

@@ -2,6 +2,8 @@
 // effective inertia D_ii is smallest when that is below 1e-3 kg·m² and the model has no rotor
 // inertia for it, with the project key that adds one.
 
+#include "core/io/ProjectOptions.hpp"
+#include "core/io/ProjectProblem.hpp"
 #include "core/ocp/LightJoints.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "core/ocp/OptimalControlProblem.hpp"
