@@ -255,14 +255,10 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
     }
     const OcpResult predicted = predict(out.runs, mp + step);
     OcpResult r = attempt(mp + step, &predicted);
-    // The direct-seeded retry of a failed attempt. Skipped while the branch's own evidence
-    // already puts its end inside the failed step (a fold, classifyEnd) and the search goes
-    // on halving: there the seed, an extremal of the exact problem, starts on another branch
-    // or not at all. The attempt whose failure ends the search (the next step below e) is
-    // always retried from it.
-    const bool ending = 0.5 * step < options.accuracy;
-    const bool foldAhead = out.runs.size() >= 3 && foldTest(out, mp + step, options.accuracy).shown();
-    if (!acceptable(r) && options.solve.seed && (ending || !foldAhead) && r.bvp.status != bvp::BvpStatus::Cancelled &&
+    // A failed attempt counts only after the direct-seeded attempt at the same payload also
+    // failed: on an arm whose payload problem has several local maxima (one per homotopy class
+    // of motions) the seed can carry the search onto a branch that goes further.
+    if (!acceptable(r) && options.solve.seed && r.bvp.status != bvp::BvpStatus::Cancelled &&
         !stopped() && elapsed(start) < options.timeCap && out.solves < options.maxSolves) {
       OcpResult seeded = retrySeeded(mp + step, *out.runs.back());
       if (seeded.bvp.nodes() > 0 || seeded.bvp.status == bvp::BvpStatus::Cancelled) {
