@@ -30,12 +30,13 @@ std::string lightJointNote(const OptimalControlProblem& p) {
   const Joint& j = p.model->joints[lightest];
   const bool prismatic = j.type == JointType::Prismatic;
   char text[500];
-  std::snprintf(text, sizeof text,
-                "joint '%s' moves only %.2g %s and the model gives it no rotor inertia: below %g %s the costate "
-                "equations are too stiff for the indirect method (docs/solvers.md, \"Light joints\"); set the drive's "
-                "reflected inertia, motors.%s.rotorInertia (G^2*Jm)",
-                j.name.c_str(), smallest, prismatic ? "kg" : "kg*m^2", kLightInertia, prismatic ? "kg" : "kg*m^2",
-                j.name.c_str());
+  std::snprintf(
+      text, sizeof text,
+      "joint '%s' moves only %.2g %s and the model gives it no rotor inertia: below %g %s the costate "
+      "equations are too stiff for the indirect method (docs/solvers.md, \"Light joints\"); set the drive's "
+      "reflected inertia, motors.%s.rotorInertia (G^2*Jm)",
+      j.name.c_str(), smallest, prismatic ? "kg" : "kg*m^2", kLightInertia, prismatic ? "kg" : "kg*m^2",
+      j.name.c_str());
   return text;
 }
 

@@ -35,8 +35,8 @@ OcpResult predict(const std::vector<std::shared_ptr<const OcpResult>>& runs, dou
 
 // What the branch's sensitivities say about its end, below a failed payload `bracket`.
 struct FoldTest {
-  double estimate = NAN;  // kg, mp* from the last two σ; NaN when not formed
-  double growth = NAN;    // the last σ over the smallest
+  double estimate = NAN;   // kg, mp* from the last two σ; NaN when not formed
+  double growth = NAN;     // the last σ over the smallest
   bool grew = false;       // growth ≥ kFoldGrowth
   bool inBracket = false;  // mp* at or below the bracket (within e)
   bool shown() const { return grew && inBracket; }
@@ -80,7 +80,8 @@ void classifyEnd(PayloadSearchResult& out, double accuracy) {
     out.searchEnd = "fold";
     std::snprintf(text, sizeof text,
                   "the branch of extremals ends: the sensitivity to mp grew %.3g-fold to %.3g /kg at mp_max, "
-                  "and its growth puts the end of the branch at %.4g kg, not beyond the failed %.4g kg (mp_max = %.4g kg)",
+                  "and its growth puts the end of the branch at %.4g kg, not beyond the failed %.4g kg "
+                  "(mp_max = %.4g kg)",
                   growth, s[k - 1], out.foldEstimate, bracket, out.mpMax);
     out.searchEndEvidence = text;
   } else {
@@ -93,14 +94,16 @@ void classifyEnd(PayloadSearchResult& out, double accuracy) {
                     kFoldGrowth);
       why = part;
       if (std::isfinite(out.foldEstimate)) {
-        std::snprintf(part, sizeof part, " and points to an end of the branch at %.4g kg, %s the failed %.4g kg",
+        std::snprintf(part, sizeof part,
+                      " and points to an end of the branch at %.4g kg, %s the failed %.4g kg",
                       out.foldEstimate, inBracket ? "not beyond" : "beyond", bracket);
         why += part;
       } else if (k >= 2) {
         why += ", but not over the last step, so it predicts no end of the branch";
       }
     }
-    std::snprintf(text, sizeof text, "mp_max = %.4g kg is a lower bound: neither a fold nor the direct limit was shown (",
+    std::snprintf(text, sizeof text,
+                  "mp_max = %.4g kg is a lower bound: neither a fold nor the direct limit was shown (",
                   out.mpMax);
     out.searchEndEvidence = text + why + ")";
   }
@@ -218,8 +221,8 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
         out.message += "the direct transcription found a feasible motion there (" + first.directSeedMessage +
                        "), so this is a failure of the solver, not infeasibility";
       else if (first.directSeed == "failed")
-        out.message += "the direct transcription stopped without a result either (" + first.directSeedMessage +
-                       "): feasibility is not known";
+        out.message += "the direct transcription stopped without a result either (" +
+                       first.directSeedMessage + "): feasibility is not known";
       else
         out.message += "no direct method was run: feasibility is not known";
       if (const std::string light = lightJointNote(problem); !light.empty()) out.message += "; " + light;
@@ -240,48 +243,48 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
   // The payload loop of the paper's Fig. 1: step up from mp while the attempts succeed,
   // halve the step on a failure, stop when it falls below e.
   auto walk = [&] {
-  while (step >= options.accuracy) {
-    if (stopped()) {
-      out.status = "cancelled";
-      break;
-    }
-    if (elapsed(start) >= options.timeCap) {
-      out.status = "time_cap";
-      break;
-    }
-    if (out.solves >= options.maxSolves) {
-      out.status = "iteration_cap";
-      break;
-    }
-    const OcpResult predicted = predict(out.runs, mp + step);
-    OcpResult r = attempt(mp + step, &predicted);
-    // A failed attempt counts only after the direct-seeded attempt at the same payload also
-    // failed: on an arm whose payload problem has several local maxima (one per homotopy class
-    // of motions) the seed can carry the search onto a branch that goes further.
-    if (!acceptable(r) && options.solve.seed && r.bvp.status != bvp::BvpStatus::Cancelled &&
-        !stopped() && elapsed(start) < options.timeCap && out.solves < options.maxSolves) {
-      OcpResult seeded = retrySeeded(mp + step, *out.runs.back());
-      if (seeded.bvp.nodes() > 0 || seeded.bvp.status == bvp::BvpStatus::Cancelled) {
-        r = std::move(seeded);
-      } else {  // no seed: the warm attempt's failure stands, with the seed's outcome
-        r.directSeed = seeded.directSeed;
-        r.directSeedMessage = seeded.directSeedMessage;
-      }
-    }
-    if (acceptable(r)) {
-      mp += step;
-      out.sensitivity.push_back(payloadSensitivity(*out.runs.back(), r));
-      keep(std::move(r));
-    } else {
-      if (r.bvp.status == bvp::BvpStatus::Cancelled || stopped()) {
+    while (step >= options.accuracy) {
+      if (stopped()) {
         out.status = "cancelled";
         break;
       }
-      ++out.failedSolves;
-      out.failedAbove = mp + step;
-      step *= 0.5;  // the "jump interval" loop k
+      if (elapsed(start) >= options.timeCap) {
+        out.status = "time_cap";
+        break;
+      }
+      if (out.solves >= options.maxSolves) {
+        out.status = "iteration_cap";
+        break;
+      }
+      const OcpResult predicted = predict(out.runs, mp + step);
+      OcpResult r = attempt(mp + step, &predicted);
+      // A failed attempt counts only after the direct-seeded attempt at the same payload also
+      // failed: on an arm whose payload problem has several local maxima (one per homotopy class
+      // of motions) the seed can carry the search onto a branch that goes further.
+      if (!acceptable(r) && options.solve.seed && r.bvp.status != bvp::BvpStatus::Cancelled && !stopped() &&
+          elapsed(start) < options.timeCap && out.solves < options.maxSolves) {
+        OcpResult seeded = retrySeeded(mp + step, *out.runs.back());
+        if (seeded.bvp.nodes() > 0 || seeded.bvp.status == bvp::BvpStatus::Cancelled) {
+          r = std::move(seeded);
+        } else {  // no seed: the warm attempt's failure stands, with the seed's outcome
+          r.directSeed = seeded.directSeed;
+          r.directSeedMessage = seeded.directSeedMessage;
+        }
+      }
+      if (acceptable(r)) {
+        mp += step;
+        out.sensitivity.push_back(payloadSensitivity(*out.runs.back(), r));
+        keep(std::move(r));
+      } else {
+        if (r.bvp.status == bvp::BvpStatus::Cancelled || stopped()) {
+          out.status = "cancelled";
+          break;
+        }
+        ++out.failedSolves;
+        out.failedAbove = mp + step;
+        step *= 0.5;  // the "jump interval" loop k
+      }
     }
-  }
   };
   walk();
   out.found = true;

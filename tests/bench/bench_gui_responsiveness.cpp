@@ -8,8 +8,8 @@
 // Run: QT_QPA_PLATFORM=offscreen build/bin/bench_gui_responsiveness [seconds] [PROJECT]
 #include "app/MainWindow.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
-#include "widgets/SolverTypes.hpp"
 #include "widgets/ParameterPanel.hpp"
+#include "widgets/SolverTypes.hpp"
 #include "widgets/TorquePlot.hpp"
 #include "widgets/ValueControls.hpp"
 
