@@ -92,12 +92,10 @@ void SolverWorker::solve(SolveRequestPtr request) {
   options.cancel = request->cancel.get();
   options.progress = progressEmitter(this, request->id, request->problem.model);
   // When the warm start, the cold starts and the continuation all fail: the direct-seeded
-  // start, as payload-cli solve (one payload: the fixed-payload problem at once).
-  if (!options.seed) {
-    direct::FixedPayloadOptions fixed;
-    fixed.frontier = false;
-    direct::useDirectSeed(options, fixed);
-  }
+  // start. Unlike payload-cli solve it first solves the direct limit on the seed mesh (0.1 s
+  // on the paper's arm), so that a payload dragged above it fails at once instead of after
+  // IPOPT's search for a feasible point of the fixed-payload problem (seconds).
+  if (!options.seed) direct::useDirectSeed(options);
   OcpResult result;
   const bool sameArm = request->warm && request->warm->problem.model == request->problem.model;
   if (sameArm) {
