@@ -4,7 +4,7 @@
 //   - the worst event-loop stall: lateness of a 5 ms QTimer (goal ≤ 50 ms);
 //   - distinct solutions drawn per second (goal ≥ 10);
 //   - the time from the slider's release to the live maximum payload on screen (goal ≤ 1 s),
-//     waiting up to 300 s for it.
+//     waiting up to 120 s for it.
 // Run: QT_QPA_PLATFORM=offscreen build/bin/bench_gui_responsiveness [seconds] [PROJECT]
 #include "app/MainWindow.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
@@ -24,6 +24,7 @@
 #include <cstdio>
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IONBF, 0);  // every line out even if the window's exit is slow
   QApplication application(argc, argv);
   QCoreApplication::setOrganizationName(QStringLiteral("payload-studio-bench"));
   const double seconds = argc > 1 ? std::atof(argv[1]) : 5.0;
@@ -97,10 +98,13 @@ int main(int argc, char** argv) {
   drag.start();
   QTimer::singleShot(static_cast<int>(seconds * 1000), &application, [&] {
     drag.stop();
+    // Released one step off the drag's grid (it moves in steps of 4), at a W2 no search has
+    // seen, so the live maximum payload is computed anew rather than taken from a cache.
+    slider->setValue(position + 1);
     slider->setSliderDown(false);
     elapsed = (clock.elapsed() - start) / 1000.0;
     released = clock.elapsed();
-    QTimer::singleShot(300000, &application, [] { QCoreApplication::quit(); });
+    QTimer::singleShot(120000, &application, [] { QCoreApplication::quit(); });
   });
   QApplication::exec();
   std::printf("drag of the W2[1,1] slider for %.1f s (%s, live mp_max on)\n", elapsed,
@@ -115,6 +119,6 @@ int main(int argc, char** argv) {
     std::printf("live mp_max %.4g kg on screen %.2f s after the release (goal <= 1 s)\n", liveMpMax,
                 (liveShown - released) / 1000.0);
   else
-    std::printf("live mp_max not on screen within 300 s of the release\n");
+    std::printf("live mp_max not on screen within 120 s of the release\n");
   return 0;
 }
