@@ -33,19 +33,12 @@ OcpResult predict(const std::vector<std::shared_ptr<const OcpResult>>& runs, dou
   return guess;
 }
 
-// What the branch's sensitivities say about its end, below a failed payload `bracket`.
-struct FoldTest {
-  double estimate = NAN;   // kg, mp* from the last two σ; NaN when not formed
-  double growth = NAN;     // the last σ over the smallest
-  bool grew = false;       // growth ≥ kFoldGrowth
-  bool inBracket = false;  // mp* at or below the bracket (within e)
-  bool shown() const { return grew && inBracket; }
-};
-
-FoldTest foldTest(const PayloadSearchResult& out, double bracket, double accuracy) {
+// The search's end from the branch's own evidence: "fold" or "unresolved" (MaxPayloadSearch.hpp).
+void classifyEnd(PayloadSearchResult& out, double accuracy) {
   const std::vector<double>& s = out.sensitivity;
   const auto& runs = out.runs;
-  FoldTest f;
+  char text[400];
+  out.searchEnd = "unresolved";
   double smallest = INFINITY;
   for (double v : s)
     if (std::isfinite(v) && v > 0.0) smallest = std::min(smallest, v);
@@ -55,28 +48,15 @@ FoldTest foldTest(const PayloadSearchResult& out, double bracket, double accurac
     const double mb = 0.5 * (runs[k]->problem.mp + runs[k - 1]->problem.mp);
     const double ma = 0.5 * (runs[k - 1]->problem.mp + runs[k - 2]->problem.mp);
     const double a2 = s[k - 2] * s[k - 2], b2 = s[k - 1] * s[k - 1];
-    f.estimate = (b2 * mb - a2 * ma) / (b2 - a2);
+    out.foldEstimate = (b2 * mb - a2 * ma) / (b2 - a2);
   }
-  f.growth = std::isfinite(smallest) && k > 0 ? s[k - 1] / smallest : NAN;
-  f.grew = std::isfinite(f.growth) && f.growth >= kFoldGrowth;
+  const double growth = std::isfinite(smallest) && k > 0 ? s[k - 1] / smallest : NAN;
+  const double bracket = std::isfinite(out.failedAbove) ? out.failedAbove : out.mpMax + accuracy;
+  const bool grew = std::isfinite(growth) && growth >= kFoldGrowth;
   // The fold predicted at or below the failed payload (below mp_max too: σ grew faster than
   // the turning-point law, the end is at least as close).
-  f.inBracket = std::isfinite(f.estimate) && f.estimate <= bracket + accuracy;
-  return f;
-}
-
-// The search's end from the branch's own evidence: "fold" or "unresolved" (MaxPayloadSearch.hpp).
-void classifyEnd(PayloadSearchResult& out, double accuracy) {
-  const std::vector<double>& s = out.sensitivity;
-  char text[400];
-  out.searchEnd = "unresolved";
-  const size_t k = s.size();
-  const double bracket = std::isfinite(out.failedAbove) ? out.failedAbove : out.mpMax + accuracy;
-  const FoldTest f = foldTest(out, bracket, accuracy);
-  out.foldEstimate = f.estimate;
-  const double growth = f.growth;
-  const bool inBracket = f.inBracket;
-  if (f.shown()) {
+  const bool inBracket = std::isfinite(out.foldEstimate) && out.foldEstimate <= bracket + accuracy;
+  if (grew && inBracket) {
     out.searchEnd = "fold";
     std::snprintf(text, sizeof text,
                   "the branch of extremals ends: the sensitivity to mp grew %.3g-fold to %.3g /kg at mp_max, "
