@@ -96,7 +96,8 @@ start() {
   can_run || die "needs root or password-less sudo (it installs packages and starts daemons as root)"
   # shellcheck source=SCRIPTDIR/lib/debian-packages.sh
   . "$here/scripts/lib/debian-packages.sh"
-  install_debian_packages slurm slurmctld slurmd slurm-client munge
+  # apt's progress to stderr: stdout is the export line the caller evaluates.
+  install_debian_packages slurm slurmctld slurmd slurm-client munge >&2
   "${as_root[@]}" mkdir -p "$state"
   write_config
   export SLURM_CONF="$state/slurm.conf"

@@ -90,10 +90,13 @@ void ReplayRunner::finished(quint64 id, ReplayPtr figures) {
 QString ReplayRunner::describe(const ReplayFigures& f) {
   const sim::ReplayResult& r = f.replay;
   if (!r.ok) return tr("replay failed: %1").arg(QString::fromStdString(r.message));
-  return tr("replay: error %1 · Δq %2 rad, Δq̇ %3 rad/s · %4 switches · %5 ms")
+  // Within kOpenLoopTolerance (core/ocp/OpenLoopTolerance.hpp) the torques alone take the
+  // arm along the motion; beyond it a controller has to.
+  return tr("replay: error %1 · Δq %2 rad, Δq̇ %3 rad/s · %4 · %5 switches · %6 ms")
       .arg(r.terminalError, 0, 'g', 3)
       .arg(r.maxDeviationQ, 0, 'g', 3)
       .arg(r.maxDeviationQd, 0, 'g', 3)
+      .arg(r.followsOpenLoop() ? tr("follows open loop") : tr("needs feedback"))
       .arg(r.switches)
       .arg(f.time_s * 1e3, 0, 'f', 1);
 }

@@ -13,6 +13,7 @@
 #include "core/model/UrdfLoader.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "core/ocp/OcpResult.hpp"
+#include "core/ocp/OpenLoopTolerance.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -216,7 +217,9 @@ int body(const LimitArguments& a) {
         {"terminal_max_abs", finite(replay.terminalMaxAbs)},
         {"points", replay.checkedPoints},
         {"steps", replay.steps},
-        {"torque", "piecewise quadratic through U_k, U_k+1/2, U_k+1 (Hermite-Simpson), not clipped"}};
+        {"torque", "piecewise quadratic through U_k, U_k+1/2, U_k+1 (Hermite-Simpson), not clipped"},
+        {"follows_open_loop", replay.followsOpenLoop()},
+        {"open_loop_tolerance", kOpenLoopTolerance}};
     // At the collocation points, where the transcription enforces its bounds.
     if (r.intervals > 0)
       addLimitViolations(j, limitViolations(*l.problem.model, r.q, r.qd, r.U), l.problem.constraints);
@@ -232,8 +235,9 @@ int body(const LimitArguments& a) {
                   m.refinedOn.empty() ? "" : ", refined on ", m.refinedOn.c_str());
     if (r.intervals > 0) {
       if (replay.ok)
-        std::printf("open-loop replay: max deviation %.3g rad, %.3g rad/s; at tf %.3g\n",
-                    replay.maxDeviationQ, replay.maxDeviationQd, replay.terminalMaxAbs);
+        std::printf("open-loop replay: max deviation %.3g rad, %.3g rad/s; at tf %.3g (%s)\n",
+                    replay.maxDeviationQ, replay.maxDeviationQd, replay.terminalMaxAbs,
+                    openLoopVerdict(replay.followsOpenLoop()));
       else
         std::printf("open-loop replay: %s\n", replay.message.c_str());
     }

@@ -1,6 +1,7 @@
 #include "app/cli/LimitViolationsJson.hpp"
 
 #include "core/model/JointConstraints.hpp"
+#include "core/ocp/OpenLoopTolerance.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -37,6 +38,12 @@ void printLimitViolations(const std::vector<LimitViolation>& violations) {
                 v.joint.c_str(), v.position, v.prismatic ? "m" : "deg", v.velocity, v.prismatic ? "m/s" : "deg/s",
                 v.torque, v.prismatic ? "N" : "N*m");
   }
+}
+
+const char* openLoopVerdict(bool followsOpenLoop) {
+  static_assert(kOpenLoopTolerance == 1e-2, "the words below state the tolerance");
+  return followsOpenLoop ? "follows open loop, within 0.01 rad and rad/s"
+                         : "departs open loop by more than 0.01 rad or rad/s: following it needs feedback";
 }
 
 }  // namespace payload::cli

@@ -10,6 +10,7 @@
 #include "core/dynamics/DynamicsWorkspace.hpp"
 #include "core/io/AtomicFile.hpp"
 #include "core/io/Project.hpp"
+#include "core/ocp/OpenLoopTolerance.hpp"
 #include "core/io/ProjectOptions.hpp"
 #include "core/io/TrajectoryCsv.hpp"
 #include "core/model/UrdfLoader.hpp"
@@ -122,7 +123,9 @@ json replayJson(const sim::ReplayResult& r) {
             {"terminal_max_abs", number(r.terminalMaxAbs)},
             {"max_deviation_q_rad", number(r.maxDeviationQ)},
             {"max_deviation_qd_rad_s", number(r.maxDeviationQd)},
-            {"switches", r.switches}}}};
+            {"switches", r.switches},
+            {"follows_open_loop", r.followsOpenLoop()},
+            {"open_loop_tolerance", kOpenLoopTolerance}}}};
 }
 
 void printReplay(const sim::ReplayResult& r) {
@@ -132,8 +135,8 @@ void printReplay(const sim::ReplayResult& r) {
   }
   std::printf(
       "replay terminal error (Eq. 26): %.3g (largest |X(tf) - Xf| %.3g)\n"
-      "replay max deviation: %.3g rad, %.3g rad/s\n",
-      r.terminalError, r.terminalMaxAbs, r.maxDeviationQ, r.maxDeviationQd);
+      "replay max deviation: %.3g rad, %.3g rad/s (%s)\n",
+      r.terminalError, r.terminalMaxAbs, r.maxDeviationQ, r.maxDeviationQd, openLoopVerdict(r.followsOpenLoop()));
 }
 
 void writeCsv(const SolveArguments& a, const OcpResult& r) {

@@ -14,6 +14,7 @@
 // penalty choice of the indirect method can carry more (up to the discretisation): this is
 // the capacity it should be measured against.
 
+#include "core/ocp/OpenLoopTolerance.hpp"
 #include "core/ocp/OptimalControlProblem.hpp"
 
 #include <Eigen/Core>
@@ -68,7 +69,7 @@ struct LimitOptions {
   // and the NLP solved again, at most replayRefinements times; a mesh that does not halve the
   // departure is dropped (the one before stands). 0: no replay.
   int replayRefinements = 0;
-  double replayTol = 1e-2;  // rad, rad/s
+  double replayTol = kOpenLoopTolerance;  // rad, rad/s
   // Each finer mesh starts from the previous solution's primal and dual values (IPOPT's
   // warm_start_init_point); false: primal values only.
   bool warmMultipliers = true;

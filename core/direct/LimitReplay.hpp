@@ -12,6 +12,7 @@
 // arm amplifies earlier departures. findPayloadLimit refines the mesh there.
 
 #include "core/direct/DirectLimit.hpp"
+#include "core/ocp/OpenLoopTolerance.hpp"
 
 #include <Eigen/Core>
 
@@ -35,6 +36,8 @@ struct LimitReplayResult {
   Eigen::VectorXd localDeviation;
 
   double maxDeviation() const { return std::max(maxDeviationQ, maxDeviationQd); }
+  // The replay reached tf within kOpenLoopTolerance of the motion (core/ocp/OpenLoopTolerance.hpp).
+  bool followsOpenLoop() const { return ok && maxDeviation() <= kOpenLoopTolerance; }
 };
 
 struct LimitReplayOptions {

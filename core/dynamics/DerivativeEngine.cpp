@@ -1,5 +1,6 @@
 #include "core/dynamics/DerivativeEngine.hpp"
 
+#include "core/base/InputLimits.hpp"
 #include "core/dynamics/Dual.hpp"
 #include "core/dynamics/Rnea.hxx"
 #include "core/dynamics/RneaAdjoint.hxx"
@@ -123,9 +124,12 @@ std::unique_ptr<DerivativeEngine> DerivativeEngine::create(const RobotModel& mod
     default:
       break;
   }
-  if (model.dof() >= 7 && model.dof() <= 12) return std::make_unique<DerivativeEngineN<24>>(model);
+  // One engine of 2·kMaxChainJoints directions serves 7 up to the cap.
+  static_assert(kMaxChainJoints >= 7 && kMaxChainJoints <= 12, "the 24-direction engine holds 12 joints");
+  if (model.dof() >= 7 && model.dof() <= kMaxChainJoints)
+    return std::make_unique<DerivativeEngineN<2 * kMaxChainJoints>>(model);
   throw ModelError("dynamics: model '" + model.name + "' has " + std::to_string(model.dof()) +
-                   " joints; the exact derivatives support 1 to 12");
+                   " joints; the dynamics support 1 to " + std::to_string(kMaxChainJoints));
 }
 
 }  // namespace payload

@@ -38,7 +38,7 @@ class DerivativeEngine {
                                      const Eigen::MatrixXd& A, const Eigen::VectorXd& mu, double mp,
                                      const Eigen::MatrixXd& dDmu_dX, Eigen::MatrixXd& H) = 0;
 
-  // Throws ModelError for chains of more than 12 joints.
+  // Throws ModelError for chains of more than kMaxChainJoints (core/base/InputLimits.hpp).
   static std::unique_ptr<DerivativeEngine> create(const RobotModel& model);
 };
 

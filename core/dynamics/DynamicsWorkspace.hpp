@@ -20,7 +20,8 @@ const char* dynamicsKernelName(const RobotModel& model);
 
 class DynamicsWorkspace {
  public:
-  // Throws ModelError for an empty or inconsistent model, or more than 12 joints.
+  // Throws ModelError for an empty or inconsistent model, or more than kMaxChainJoints joints
+  // (core/base/InputLimits.hpp, where the loader refuses longer chains).
   explicit DynamicsWorkspace(const RobotModel& model);
   ~DynamicsWorkspace();
   DynamicsWorkspace(DynamicsWorkspace&&) noexcept;

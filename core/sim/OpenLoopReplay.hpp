@@ -8,6 +8,8 @@
 // check of the BVP solution: where the replayed arm ends (against Xf) and how far it
 // strays from the BVP's trajectory, which is only accurate to the BVP tolerance.
 
+#include "core/ocp/OpenLoopTolerance.hpp"
+
 #include <Eigen/Core>
 
 #include <atomic>
@@ -45,6 +47,8 @@ struct ReplayResult {
 
   // The larger of the two deviations (rad or rad/s).
   double maxDeviation() const { return std::max(maxDeviationQ, maxDeviationQd); }
+  // The replay reached tf within kOpenLoopTolerance of the motion (core/ocp/OpenLoopTolerance.hpp).
+  bool followsOpenLoop() const { return ok && maxDeviation() <= kOpenLoopTolerance; }
 };
 
 // Replays `result` (which should be converged). Never throws for a bad result: ok = false

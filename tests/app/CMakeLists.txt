@@ -171,3 +171,11 @@ if(NOT PAYLOAD_SANITIZE)
   set_tests_properties(slurm.shards PROPERTIES LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77
     PASS_REGULAR_EXPRESSION "slurm shards ok")
 endif()
+
+# payload-cli's JSON against the golden outputs of tests/app/expected (time fields aside), every
+# differing key listed on failure; tests/app/regen_golden.sh BUILD writes them anew.
+find_package(nlohmann_json 3.10 REQUIRED)
+payload_add_gtest(cli_golden_tests app test_golden_json.cpp)
+target_compile_definitions(cli_golden_tests PRIVATE PAYLOAD_CLI="$<TARGET_FILE:payload-cli>")
+target_link_libraries(cli_golden_tests PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(cli_golden_tests payload-cli)

@@ -18,3 +18,12 @@ if(NOT PAYLOAD_ARCH)
   target_include_directories(core_direct_kdl_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(core_direct_kdl_tests PRIVATE ${orocos_kdl_LIBRARIES})
 endif()
+
+# The certified search on the PUMA 560 and on random three-link tasks (about a minute): label
+# `slow`, in the default build only; the sanitizer builds run the same code paths on the
+# two-link cases of core_direct_tests.
+if(NOT PAYLOAD_SANITIZE)
+  payload_add_gtest(core_direct_slow_tests slow
+    test_certified_search_slow.cpp
+  )
+endif()

@@ -4,13 +4,8 @@
 // range of travel times, on the three-link arm and on random two-link tasks; the search's
 // end is certified ("limit") when they meet.
 
-#include "core/direct/DirectLimit.hpp"
-#include "core/direct/DirectSeed.hpp"
 #include "core/direct/SearchEnd.hpp"
-#include "core/io/ProjectOptions.hpp"
-#include "core/io/ProjectProblem.hpp"
-#include "core/ocp/MaxPayloadSearch.hpp"
-#include "tests/support/LoadProblem.hpp"
+#include "tests/support/SearchAndLimit.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,40 +18,11 @@
 namespace payload {
 namespace {
 
+using testing::directLimit;
+using testing::exactSearch;
+using testing::tolerance;
+
 constexpr const char* kPaper = "models/twolink/twolink.json";
-
-PayloadSearchResult exactSearch(const std::string& project, const std::vector<std::string>& overrides,
-                                OptimalControlProblem* problem = nullptr) {
-  std::vector<std::string> all = overrides;
-  all.push_back("solver.costates=\"exact\"");
-  const LoadedProblem l = loadProblemFile(std::string(PAYLOAD_SOURCE_DIR) + "/" + project, all);
-  PayloadSearchOptions o = payloadSearchOptionsFrom(l.project.solver);
-  direct::useDirectSeed(o.solve);
-  if (problem) *problem = l.problem;
-  return findMaxPayload(l.problem, o);
-}
-
-// The direct limit on 40 and 80 intervals (or on one mesh of 60: within 0.1 % of the
-// refined limit on these arms, a tenth of the tolerance, at a third of the price), the better
-// of two starts: the inverse-dynamics path and the indirect solution (the payload problem
-// has a local maximum per homotopy class of motions; each start finds one).
-double directLimit(const OptimalControlProblem& p, const OcpResult* indirect, direct::LimitResult* out = nullptr,
-                   bool oneMesh = false) {
-  direct::LimitOptions o;
-  o.intervals = oneMesh ? 60 : 40;
-  o.maxRefinements = oneMesh ? 0 : 1;
-  o.timeCap = 60.0;
-  direct::LimitResult best = direct::findPayloadLimit(p, o);
-  if (indirect) {
-    const direct::WarmStart w = direct::warmStartFrom(*indirect);
-    direct::LimitResult warm = direct::findPayloadLimit(p, o, &w);
-    if (warm.intervals > 0 && !(warm.mpLimit <= best.mpLimit)) best = warm;
-  }
-  if (out) *out = best;
-  return best.intervals > 0 ? best.mpLimit : NAN;
-}
-
-double tolerance(double limit, double accuracy) { return std::max(accuracy, 0.01 * limit); }  // kg
 
 TEST(CertifiedSearch, ExactMaxPayloadDoesNotFallWithTheTravelTime) {
   double previous = 0.0;

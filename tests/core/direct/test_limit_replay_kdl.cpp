@@ -121,6 +121,8 @@ TEST(LimitReplayKdl, ExportedTrajectoryReplaysThroughKdlAndAgreesWithTheReported
   // 3.7e-4 rad, 4.3e-3 rad/s on this arm).
   EXPECT_NEAR(devQ, reported.maxDeviationQ, 0.3 * reported.maxDeviationQ + 2e-5);
   EXPECT_NEAR(devQd, reported.maxDeviationQd, 0.3 * reported.maxDeviationQd + 2e-4);
+  // And the product's verdict agrees with the independent replay: within 0.01 rad and rad/s.
+  EXPECT_TRUE(reported.followsOpenLoop());
 }
 
 TEST(LimitReplayKdl, CsvTorqueIsTheHermiteSimpsonQuadraticUnclipped) {

@@ -3,10 +3,12 @@
 // kMaxUrdfLinks links, a mesh over its size or vertex cap are refused with a message naming
 // the file and the cap. Oversize files are made sparse in a temporary folder (no disk used).
 #include "core/base/InputLimits.hpp"
+#include "core/dynamics/ForwardDynamics.hpp"
 #include "core/io/Project.hpp"
 #include "core/model/Mesh.hpp"
 #include "core/model/UrdfLoader.hpp"
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -110,16 +112,34 @@ TEST_F(InputLimits, ProjectFileOverTheSizeCapIsRefusedBeforeReading) {
   EXPECT_NE(fromText.find("big.json: the project text is"), std::string::npos) << fromText;
 }
 
-TEST_F(InputLimits, ChainOfMoreThan32JointsIsRefusedNamingTheCap) {
-  const payload::RobotModel model =
-      payload::loadUrdfString(chainUrdf(payload::kMaxChainJoints), {}, "c32.urdf");
-  EXPECT_EQ(model.dof(), 32);
-  EXPECT_EQ(model.tipLink, "l32");
+// The cap is the dynamics' own: a chain at the cap loads and its dynamics evaluate, with the
+// exact derivatives (forward dynamics inverts inverse dynamics, and the derivative engine
+// is built); one joint more is refused when read.
+TEST_F(InputLimits, ChainOverTheJointCapIsRefusedAndOneAtTheCapSolves) {
+  const int cap = payload::kMaxChainJoints;
+  const payload::RobotModel model = payload::loadUrdfString(chainUrdf(cap), {}, "cap.urdf");
+  EXPECT_EQ(model.dof(), cap);
+  EXPECT_EQ(model.tipLink, "l" + std::to_string(cap));
+  payload::DynamicsWorkspace ws(model);
+  const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(cap, -0.5, 0.5);     // rad
+  const Eigen::VectorXd qd = Eigen::VectorXd::LinSpaced(cap, 0.3, -0.2);    // rad/s
+  const Eigen::VectorXd qdd = Eigen::VectorXd::LinSpaced(cap, -1.0, 2.0);   // rad/s²
+  Eigen::VectorXd tau, back;
+  payload::inverseDynamics(model, ws, q, qd, qdd, 0.5, tau);
+  payload::forwardDynamics(model, ws, q, qd, tau, 0.5, back);
+  EXPECT_LT((back - qdd).cwiseAbs().maxCoeff(), 1e-8);
+  payload::ForwardDynamicsDerivatives d;
+  d.resize(cap);
+  payload::forwardDynamicsDerivatives(model, ws, q, qd, tau, 0.5, d);
+  EXPECT_LT((d.qdd - qdd).cwiseAbs().maxCoeff(), 1e-8);
+
+  const std::string over = "l" + std::to_string(cap + 1);
   const std::string message = errorOf<payload::ModelError>(
-      [&] { payload::loadUrdfString(chainUrdf(payload::kMaxChainJoints + 1), {}, "c33.urdf"); });
-  EXPECT_EQ(message, "c33.urdf: the chain from 'l0' to 'l33' has 33 moving joints, over the cap of 32");
+      [&] { payload::loadUrdfString(chainUrdf(cap + 1), {}, "over.urdf"); });
+  EXPECT_EQ(message, "over.urdf: the chain from 'l0' to '" + over + "' has " + std::to_string(cap + 1) +
+                         " moving joints, over the cap of " + std::to_string(cap));
   // The same through a file: the message names the path.
-  const std::string path = textFile("c33.urdf", chainUrdf(33));
+  const std::string path = textFile("over.urdf", chainUrdf(cap + 1));
   EXPECT_EQ(errorOf<payload::ModelError>([&] { payload::loadUrdfFile(path); }).rfind(path + ": the chain", 0),
             0u);
 }

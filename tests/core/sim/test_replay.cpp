@@ -24,6 +24,7 @@ void expectReplayWithin(const OcpResult& result, double bound, const char* what)
   EXPECT_LE(replay.maxDeviationQ, bound) << what << ": max |q − q_bvp|, rad";
   EXPECT_LE(replay.maxDeviationQd, bound) << what << ": max |q̇ − q̇_bvp|, rad/s";
   EXPECT_LE(replay.terminalError, 1e-3) << what << ": Eq. 26";
+  EXPECT_TRUE(replay.followsOpenLoop()) << what;  // bound ≤ 1e-3, a tenth of the tolerance
 }
 
 TEST(Replay, ShootingSolutionAtFourKilograms) {
@@ -85,6 +86,7 @@ TEST(Replay, DetectsAWrongTorqueProfile) {
   ASSERT_TRUE(replay.ok);
   EXPECT_GT(replay.terminalMaxAbs, 1e-2);
   EXPECT_GT(replay.maxDeviation(), 1e-2);
+  EXPECT_FALSE(replay.followsOpenLoop());
 }
 
 TEST(Replay, MeetsEverySwitchOfTheSampledControl) {
