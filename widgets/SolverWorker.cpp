@@ -132,7 +132,7 @@ void SolverWorker::search(SearchRequestPtr request) {
   }
   PayloadSearchOptions options = request->options;
   options.solve.cancel = request->cancel.get();
-  if (!options.solve.seed) direct::useDirectSeed(options.solve);  // as payload-cli maxpayload
+  if (!options.solve.seed) direct::useDirectSeed(options);  // as payload-cli maxpayload (with the direct limit's guess)
   if (kind == SearchKind::Explicit)
     options.solve.progress = progressEmitter(this, id, request->problem.model);
   options.onAccepted = [this, id, kind](const std::shared_ptr<const OcpResult>& r) {
@@ -170,7 +170,7 @@ void SolverWorker::truth(TruthRequestPtr request) {
     options.onTried = nullptr;
     options.solve.progress = nullptr;
     options.solve.cancel = cancel;
-    direct::useDirectSeed(options.solve);  // as payload-cli maxpayload
+    direct::useDirectSeed(options);  // as payload-cli maxpayload (with the direct limit's guess)
     (f == CostateFormulation::Paper ? truth->paper : truth->exact) = findMaxPayload(problem, options);
     if (cancel->load()) return;
   }

@@ -41,6 +41,7 @@ struct SolveArguments {
   bool json = false;
   bool certify = false;     // maxpayload: run the direct limit and certify the search's end
   bool directSeed = true;   // the direct-seeded start as the last resort of every solve
+  bool firstGuess = true;   // maxpayload: strides toward the coarse direct limit, and the jump below it
 };
 
 SolveArguments parse(const Arguments& args, const char* verb) {
@@ -63,6 +64,8 @@ SolveArguments parse(const Arguments& args, const char* verb) {
       out.certify = true;
     else if (a == "--no-direct-seed")
       out.directSeed = false;
+    else if (a == "--no-first-guess" && std::string(verb) == "maxpayload")
+      out.firstGuess = false;
     else if (a == "--samples")
       out.samples = wholeNumber("--samples", value("--samples"), 2, 1000000);
     else if (a == "-h" || a == "--help") {
@@ -75,9 +78,14 @@ SolveArguments parse(const Arguments& args, const char* verb) {
           "  --json           print one JSON object on stdout; progress goes to stderr\n"
           "  --no-direct-seed no direct-seeded start (direct transcription of the same problem) when the\n"
           "                   indirect method's own starts fail%s\n",
-          verb, std::string(verb) == "maxpayload" ? " [--certify] [--no-direct-seed]" : " [--no-direct-seed]",
+          verb,
+          std::string(verb) == "maxpayload" ? " [--certify] [--no-direct-seed] [--no-first-guess]"
+                                            : " [--no-direct-seed]",
           std::string(verb) == "maxpayload"
               ? "\n  --certify        also run the direct limit (payload-cli limit) and certify how the search ended"
+                "\n  --no-first-guess exact costates: the paper's steps from mp_min, without the strides toward the\n"
+                "                   direct limit on the seed's mesh or the jump below it (no effect with\n"
+                "                   --no-direct-seed)"
               : "");
       throw UsageError("");
     } else if (!a.empty() && a[0] == '-')
@@ -159,7 +167,10 @@ json searchEndJson(const PayloadSearchResult& r, const direct::LimitResult* limi
             {"direct_infeasible_at", number(r.directInfeasibleAt)},
             {"seeded_retries", r.seededRetries},
             {"seeded_accepted", r.seededAccepted},
-            {"thorough_pass", r.thoroughPass}};
+            {"thorough_pass", r.thoroughPass},
+            {"limit_guess", number(r.limitGuess)},
+            {"guess_tried", number(r.guessTried)},
+            {"guess_accepted", r.guessAccepted}};
   if (limit) {
     j["mp_limit"] = limit->intervals > 0 ? json(limit->mpLimit) : json(nullptr);
     j["limit_status"] = limit->status;
@@ -245,7 +256,10 @@ int maxPayloadBody(const SolveArguments& a) {
   const Loaded l = load(a);
   const SolverSettings& s = l.project.solver;
   PayloadSearchOptions options = payloadSearchOptionsFrom(s);
-  if (a.directSeed) direct::useDirectSeed(options.solve);
+  if (a.directSeed && a.firstGuess)
+    direct::useDirectSeed(options);
+  else if (a.directSeed)
+    direct::useDirectSeed(options.solve);
   options.onTried = [](const OcpResult& r, bool accepted) {
     if (r.start == "direct" && r.bvp.nodes() == 0) {
       std::fprintf(stderr, "mp = %.5g kg: no direct-seeded start (%s: %s)\n", r.problem.mp, r.directSeed.c_str(),

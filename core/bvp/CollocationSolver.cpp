@@ -21,6 +21,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+
 std::string format(const char* pattern, double a, double b = 0.0) {
   char buffer[256];
   std::snprintf(buffer, sizeof buffer, pattern, a, b);
@@ -273,7 +274,7 @@ BvpSolution Solver::run(Eigen::VectorXd t, Eigen::MatrixXd Y) {
                  failedMeshes, lastResidual_),
           t, Y, F);
     }
-    refineMesh(t, Y, F, residuals, options_.relTol, newT, newY);
+    refineMesh(t, Y, F, residuals, options_.relTol, newT, newY, meshIteration < options_.mergeMeshes);
     if (newT.size() > options_.maxNodes) {
       return finish(BvpStatus::NodeCap,
                     format("not converged: the mesh needs %.0f nodes, over the cap of %.0f",

@@ -35,6 +35,11 @@ struct CollocationOptions {
   int maxNewtonPerMesh = 40;
   int maxMeshIterations = 40;
   int maxFailedMeshes = 2;  // consecutive meshes on which Newton fails before giving up
+  // Meshes on which three quiet intervals may still be merged into two; later meshes only
+  // split. Where a switch of a saturated control moves from mesh to mesh, splitting there and
+  // merging elsewhere can keep the mesh the same size until maxMeshIterations (seen on a
+  // six-joint arm: 190 nodes for 30 meshes, converged on the next once only split).
+  int mergeMeshes = 12;
   double maxTime_s = 60.0;  // wall-time cap, s
   // Threads evaluating f at the nodes, midpoints and residual-check points (1: serial).
   // Needs a problem that clone()s; the numbers are the serial ones bit for bit.

@@ -49,7 +49,7 @@ bool intervalResiduals(BvpProblem& problem, const Eigen::VectorXd& t, const Eige
 
 void refineMesh(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Eigen::MatrixXd& f,
                 const Eigen::VectorXd& residuals, double relTol, Eigen::VectorXd& newT,
-                Eigen::MatrixXd& newY) {
+                Eigen::MatrixXd& newY, bool merge) {
   const int n = static_cast<int>(t.size());
   const int d = static_cast<int>(y.rows());
   const double removeBelow = relTol / 20.0;
@@ -59,7 +59,7 @@ void refineMesh(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Eigen:
   int i = 0;
   while (i + 1 < n) {
     const double h = t(i + 1) - t(i);
-    const bool quiet3 = i + 3 < n && residuals(i) < removeBelow && residuals(i + 1) < removeBelow &&
+    const bool quiet3 = merge && i + 3 < n && residuals(i) < removeBelow && residuals(i + 1) < removeBelow &&
                         residuals(i + 2) < removeBelow;
     if (quiet3) {
       // Three quiet intervals become two.

@@ -25,10 +25,10 @@ bool intervalResiduals(BvpProblem& problem, const Eigen::VectorXd& t, const Eige
 
 // A new mesh from the residuals: an interval whose residual is above relTol is split in
 // 1 + ⌈√(res/relTol) − 1⌉ equal pieces (at most 5; bvp4c adds one or two points); where
-// three neighbouring intervals are all below relTol/20 they become two. New values come
-// from the cubic interpolant.
+// three neighbouring intervals are all below relTol/20 they become two (unless `merge` is
+// false). New values come from the cubic interpolant.
 void refineMesh(const Eigen::VectorXd& t, const Eigen::MatrixXd& y, const Eigen::MatrixXd& f,
                 const Eigen::VectorXd& residuals, double relTol, Eigen::VectorXd& newT,
-                Eigen::MatrixXd& newY);
+                Eigen::MatrixXd& newY, bool merge = true);
 
 }  // namespace payload::bvp

@@ -174,18 +174,57 @@ LimitResult limitOnMesh(const OptimalControlProblem& problem, const FixedPayload
   return findPayloadLimit(problem, lo, start);
 }
 
-}  // namespace
+// The seed mesh for `problem`: a longer task gets proportionally more intervals (h of the
+// default mesh at tf = 1 s).
+FixedPayloadOptions seedMeshOptions(const FixedPayloadOptions& options, const OptimalControlProblem& problem,
+                                    double timeCap_s, const std::atomic<bool>* cancel) {
+  FixedPayloadOptions o = options;
+  o.timeCap = std::min(o.timeCap, timeCap_s);
+  o.cancel = cancel;
+  o.intervals = std::max(options.intervals, static_cast<int>(std::ceil(options.intervals * problem.tf)));
+  return o;
+}
 
-SeedProvider directSeedProvider(FixedPayloadOptions options) {
-  auto frontier = std::make_shared<Frontier>();
+// The direct method's limit on the seed mesh, from the neighbour's motion (when there is
+// one) and from the inverse-dynamics path (the payload problem has local maxima, one per
+// homotopy class of motions; two starts find the better one more often than one), unless
+// `f` holds it for this arm, task and motors already. The caller holds f.mutex. False when
+// cancelled (f is then left unknown).
+bool ensureFrontier(Frontier& f, const OptimalControlProblem& problem, const FixedPayloadOptions& o,
+                    const WarmStart* warm, Clock::time_point start) {
+  const std::vector<double> key = feasibilityKey(problem);
+  if (f.known && f.key == key && f.model == problem.model.get()) return true;
+  f.known = true;
+  f.key = key;
+  f.model = problem.model.get();
+  f.intervals = o.intervals;
+  f.mpLimit = f.nearLimit = NAN;
+  f.otherClass = false;
+  LimitResult fromNear;
+  if (warm) {
+    fromNear = limitOnMesh(problem, o, warm, o.timeCap - seconds(start));
+    if (fromNear.intervals > 0) f.nearLimit = fromNear.mpLimit;
+  }
+  LimitResult fromPath = limitOnMesh(problem, o, nullptr, o.timeCap - seconds(start));
+  const bool pathBetter = fromPath.intervals > 0 && !(fromPath.mpLimit <= f.nearLimit);
+  const LimitResult& best = pathBetter ? fromPath : fromNear;
+  if (best.intervals > 0) {
+    f.mpLimit = best.mpLimit;
+    f.best = WarmStart{best.t, best.q, best.qd, best.U, best.mpLimit};
+    f.otherClass = warm && pathBetter;
+  }
+  if (o.cancel && o.cancel->load()) {
+    f.known = false;
+    return false;
+  }
+  return true;
+}
+
+SeedProvider seedProviderOn(const FixedPayloadOptions& options, const std::shared_ptr<Frontier>& frontier) {
   return [options, frontier](const OptimalControlProblem& problem, const OcpResult* near, double timeCap_s,
                              const std::atomic<bool>* cancel) {
     const auto start = Clock::now();
-    FixedPayloadOptions o = options;
-    o.timeCap = std::min(o.timeCap, timeCap_s);
-    o.cancel = cancel;
-    // A longer task gets proportionally more intervals (h of the default mesh at tf = 1 s).
-    o.intervals = std::max(options.intervals, static_cast<int>(std::ceil(options.intervals * problem.tf)));
+    FixedPayloadOptions o = seedMeshOptions(options, problem, timeCap_s, cancel);
     WarmStart warm;
     const bool haveWarm = near && near->bvp.nodes() >= 2 && near->dof() == problem.dof();
     if (haveWarm) warm = warmStartFrom(*near);
@@ -193,38 +232,12 @@ SeedProvider directSeedProvider(FixedPayloadOptions options) {
     Seed seed;
     char text[300];
     if (o.frontier) {
-      // The direct method's limit on the same mesh, from the neighbour's motion and from the
-      // inverse-dynamics path (the payload problem has local maxima, one per homotopy class
-      // of motions; two starts find the better one more often than one). Above it no seed is
-      // attempted: at once, instead of IPOPT's slow search for a motion that is not there.
+      // Above the direct method's limit on the same mesh no seed is attempted: at once,
+      // instead of IPOPT's slow search for a motion that is not there.
       std::lock_guard<std::mutex> lock(frontier->mutex);
-      const std::vector<double> key = feasibilityKey(problem);
-      if (!frontier->known || frontier->key != key || frontier->model != problem.model.get()) {
-        Frontier& f = *frontier;
-        f.known = true;
-        f.key = key;
-        f.model = problem.model.get();
-        f.intervals = o.intervals;
-        f.mpLimit = f.nearLimit = NAN;
-        f.otherClass = false;
-        LimitResult fromNear;
-        if (haveWarm) {
-          fromNear = limitOnMesh(problem, o, &warm, o.timeCap - seconds(start));
-          if (fromNear.intervals > 0) f.nearLimit = fromNear.mpLimit;
-        }
-        LimitResult fromPath = limitOnMesh(problem, o, nullptr, o.timeCap - seconds(start));
-        const bool pathBetter = fromPath.intervals > 0 && !(fromPath.mpLimit <= f.nearLimit);
-        const LimitResult& best = pathBetter ? fromPath : fromNear;
-        if (best.intervals > 0) {
-          f.mpLimit = best.mpLimit;
-          f.best = WarmStart{best.t, best.q, best.qd, best.U, best.mpLimit};
-          f.otherClass = haveWarm && pathBetter;
-        }
-        if (cancel && cancel->load()) {
-          frontier->known = false;
-          seed.message = "cancelled";
-          return seed;
-        }
+      if (!ensureFrontier(*frontier, problem, o, haveWarm ? &warm : nullptr, start)) {
+        seed.message = "cancelled";
+        return seed;
       }
       if (std::isfinite(frontier->mpLimit) && problem.mp > frontier->mpLimit) {
         seed.outcome = Seed::Outcome::Failed;
@@ -251,8 +264,30 @@ SeedProvider directSeedProvider(FixedPayloadOptions options) {
   };
 }
 
+}  // namespace
+
+SeedProvider directSeedProvider(FixedPayloadOptions options) {
+  return seedProviderOn(options, std::make_shared<Frontier>());
+}
+
 void useDirectSeed(OcpSolveOptions& options, const FixedPayloadOptions& fixed) {
   options.seed = directSeedProvider(fixed);
+}
+
+void useDirectSeed(PayloadSearchOptions& options, const FixedPayloadOptions& fixed) {
+  auto frontier = std::make_shared<Frontier>();
+  options.solve.seed = seedProviderOn(fixed, frontier);
+  if (!fixed.frontier) return;
+  options.limitGuess = [fixed, frontier](const OptimalControlProblem& problem, const OcpResult& first,
+                                         const std::atomic<bool>* cancel) {
+    const auto start = Clock::now();
+    const FixedPayloadOptions o = seedMeshOptions(fixed, problem, fixed.timeCap, cancel);
+    const bool haveWarm = first.bvp.nodes() >= 2 && first.dof() == problem.dof();
+    const WarmStart warm = haveWarm ? warmStartFrom(first) : WarmStart{};
+    std::lock_guard<std::mutex> lock(frontier->mutex);
+    if (!ensureFrontier(*frontier, problem, o, haveWarm ? &warm : nullptr, start)) return double(NAN);
+    return frontier->mpLimit;
+  };
 }
 
 }  // namespace payload::direct

@@ -24,6 +24,7 @@
 
 #include "core/direct/DirectLimit.hpp"
 #include "core/ocp/OcpResult.hpp"
+#include "core/ocp/MaxPayloadSearch.hpp"
 #include "core/ocp/OcpSolver.hpp"
 
 #include <Eigen/Core>
@@ -84,5 +85,10 @@ SeedProvider directSeedProvider(FixedPayloadOptions options = {});
 // options.seed = directSeedProvider(fixed), for a single solve or (PayloadSearchOptions::solve)
 // a payload search.
 void useDirectSeed(OcpSolveOptions& options, const FixedPayloadOptions& fixed = {});
+
+// For a payload search: the seed provider as above, and (with fixed.frontier) the guess
+// PayloadSearchOptions::limitGuess, the provider's own limit on the seed mesh (one
+// computation for both).
+void useDirectSeed(PayloadSearchOptions& options, const FixedPayloadOptions& fixed = {});
 
 }  // namespace payload::direct

@@ -29,7 +29,7 @@ std::vector<SweepOutcome> runSweep(const std::vector<SweepJob>& jobs, int thread
         if (runsAtOnce > 1) search.solve.threads = 1;
         search.onAccepted = nullptr;
         search.onTried = nullptr;
-        if (job.directSeed && !search.solve.seed) useDirectSeed(search.solve);
+        if (job.directSeed && !search.solve.seed) useDirectSeed(search);  // with the direct limit's guess, as maxpayload
         const PayloadSearchResult r = findMaxPayload(job.problem, search);
         SweepOutcome& o = out[static_cast<size_t>(i)];
         o.found = r.found;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace payload {
 
@@ -141,9 +142,15 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
     // spend the time on a cold start and a continuation; with failFast, not on a second,
     // finer mesh either (there failed attempts refine to hundreds of nodes, most of the
     // search's time; the price: an occasional feasible payload refused, docs/performance.md).
+    // A fail-fast attempt also keeps merging quiet intervals on every mesh, as the paper's
+    // search always did: a solve that needs the split-only meshes to converge is left to the
+    // seeded retry and to the thorough pass, so the fail-fast walk's payloads stay as they were.
     if (warm) {
       solve.coldAfterWarm = false;
-      if (failFast) solve.maxFailedMeshes = 1;
+      if (failFast) {
+        solve.maxFailedMeshes = 1;
+        solve.mergeMeshes = std::numeric_limits<int>::max();
+      }
     }
     OcpResult r = solveOcp(p, solve, warm);
     ++out.solves;
@@ -153,19 +160,20 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
     if (options.onTried) options.onTried(r, acceptable(r));
     return r;
   };
-  // A failed warm attempt retried from the direct-seeded start at the same payload, warm
-  // from the last accepted solution; the full solve options (a second mesh allowed).
-  auto retrySeeded = [&](double mp, const OcpResult& near) {
+  // The direct-seeded attempt at mp, its direct solve warm from `near` (a solution at a nearby
+  // payload, or null); the full solve options (a second mesh allowed). `retry`: of a failed
+  // warm attempt (counted as such).
+  auto seededAttempt = [&](double mp, const OcpResult* near, bool retry) {
     OptimalControlProblem p = problem;
     p.mp = mp;
     OcpSolveOptions solve = options.solve;
     solve.timeCap = std::min(solve.timeCap, std::max(1e-3, options.timeCap - elapsed(start)));
-    OcpResult r = solveSeeded(p, solve, &near);
+    OcpResult r = solveSeeded(p, solve, near);
     if (r.bvp.nodes() > 0) ++out.solves;  // a BVP solve happened
-    ++out.seededRetries;
+    if (retry) ++out.seededRetries;
     out.newtonIterations += r.newtonIterations;
     if (r.directSeed == "infeasible" && !(mp >= out.directInfeasibleAt)) out.directInfeasibleAt = mp;
-    if (acceptable(r)) ++out.seededAccepted;
+    if (retry && acceptable(r)) ++out.seededAccepted;
     if (options.onTried) options.onTried(r, acceptable(r));
     return r;
   };
@@ -220,6 +228,12 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
 
   double step = options.step;
   out.status = "found";
+  // The direct limit's guess (exact costates; MaxPayloadSearch.hpp).
+  const bool guided = options.limitGuess && options.solve.seed && problem.costates == CostateFormulation::Exact;
+  if (guided) out.limitGuess = options.limitGuess(problem, *out.runs.back(), cancel);
+  // Strides halfway to the guess while they are longer than the paper's step (the approach);
+  // the first refused stride ends the approach without halving anything.
+  bool approach = guided && std::isfinite(out.limitGuess);
   // The payload loop of the paper's Fig. 1: step up from mp while the attempts succeed,
   // halve the step on a failure, stop when it falls below e.
   auto walk = [&] {
@@ -236,14 +250,17 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
         out.status = "iteration_cap";
         break;
       }
-      const OcpResult predicted = predict(out.runs, mp + step);
-      OcpResult r = attempt(mp + step, &predicted);
+      const double stride = approach ? 0.5 * (out.limitGuess - mp) : 0.0;
+      if (approach && !(stride > step)) approach = false;
+      const double next = approach ? stride : step;
+      const OcpResult predicted = predict(out.runs, mp + next);
+      OcpResult r = attempt(mp + next, &predicted);
       // A failed attempt counts only after the direct-seeded attempt at the same payload also
       // failed: on an arm whose payload problem has several local maxima (one per homotopy class
       // of motions) the seed can carry the search onto a branch that goes further.
       if (!acceptable(r) && options.solve.seed && r.bvp.status != bvp::BvpStatus::Cancelled && !stopped() &&
           elapsed(start) < options.timeCap && out.solves < options.maxSolves) {
-        OcpResult seeded = retrySeeded(mp + step, *out.runs.back());
+        OcpResult seeded = seededAttempt(mp + next, out.runs.back().get(), true);
         if (seeded.bvp.nodes() > 0 || seeded.bvp.status == bvp::BvpStatus::Cancelled) {
           r = std::move(seeded);
         } else {  // no seed: the warm attempt's failure stands, with the seed's outcome
@@ -252,7 +269,8 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
         }
       }
       if (acceptable(r)) {
-        mp += step;
+        mp += next;
+        if (out.failedAbove <= mp) out.failedAbove = NAN;  // a refused stride, passed since
         out.sensitivity.push_back(payloadSensitivity(*out.runs.back(), r));
         keep(std::move(r));
       } else {
@@ -261,25 +279,74 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
           break;
         }
         ++out.failedSolves;
-        out.failedAbove = mp + step;
-        step *= 0.5;  // the "jump interval" loop k
+        if (!(mp + next >= out.failedAbove)) out.failedAbove = mp + next;
+        if (approach) {
+          approach = false;  // a stride refused: on with the paper's steps
+        } else {
+          step *= 0.5;  // the "jump interval" loop k
+        }
       }
     }
   };
+  // Ended short of the guess (by more than max(e, 1 %)): the branch followed from mp_min ends
+  // there, or its extremals stop converging. One jump to just below the guess, seeded without
+  // a neighbour (the fixed-payload NLP from the inverse-dynamics path, and from the limit's
+  // motion when that is another class than the neighbour's; not from the last solution: that
+  // far below, its motion leads the direct solve to a start collocation does not converge
+  // from, on a six-joint arm at 90 % of its limit); accepted, the walk goes on from there.
+  auto jump = [&] {
+    for (double margin : kGuessMargins) {
+      const double target = out.limitGuess - std::max(options.step, margin * out.limitGuess);
+      if (!(target > mp + options.accuracy) || stopped() || elapsed(start) >= options.timeCap ||
+          out.solves >= options.maxSolves)
+        return false;
+      out.guessTried = target;
+      OcpResult r = seededAttempt(target, nullptr, false);
+      if (acceptable(r)) {
+        out.guessAccepted = true;
+        mp = target;
+        if (out.failedAbove <= mp) out.failedAbove = NAN;
+        out.sensitivity.push_back(NAN);  // not a step along the branch: no σ
+        keep(std::move(r));
+        return true;
+      }
+      ++out.failedSolves;
+      if (r.bvp.status == bvp::BvpStatus::Cancelled || stopped()) return false;
+    }
+    return false;
+  };
   walk();
+  if (guided && out.status == "found" &&
+      mp < out.limitGuess - std::max(options.accuracy, 0.01 * out.limitGuess) && jump()) {
+    step = options.step;
+    walk();
+  }
   out.found = true;
   out.mpMax = mp;
   classifyEnd(out, options.accuracy);
+  // Ended at the guess (within max(e, 0.5 %) of it): above it no seed is attempted, so a
+  // second walk would only repeat the warm attempts with a second mesh; the direct limit on a
+  // finer mesh can tell (`--certify`, certifySearchEnd).
+  const double guessTolerance = std::max(options.accuracy, 5e-3 * out.limitGuess);
+  const bool atGuess = guided && out.mpMax >= out.limitGuess - guessTolerance;
   // A fail-fast search that shows no end is walked once more from its mp_max with every
   // attempt given a second, refined mesh: a payload refused on one mesh only is not an end
   // of the branch (solver.searchFailFast, docs/solvers.md).
-  if (out.searchEnd == "unresolved" && failFast && out.status == "found") {
+  if (out.searchEnd == "unresolved" && failFast && out.status == "found" && !atGuess) {
     failFast = false;
     step = options.step;
     walk();
     out.mpMax = mp;
     out.thoroughPass = true;
     classifyEnd(out, options.accuracy);
+  }
+  if (atGuess && out.searchEnd == "unresolved") {
+    char note[240];
+    std::snprintf(note, sizeof note,
+                  "; the direct limit on the seed's coarse mesh is %.5g kg (mp_max %+.3g kg from it): the "
+                  "direct limit on a finer mesh can certify the end",
+                  out.limitGuess, out.mpMax - out.limitGuess);
+    out.searchEndEvidence += note;
   }
   out.saturationFraction = saturationFractions(*out.runs.back());
   char text[200];

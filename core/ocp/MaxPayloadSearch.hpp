@@ -10,6 +10,18 @@
 // it at the same payload before it counts as a failure, and the first payload gets it as
 // its last resort.
 //
+// The direct limit's guess (PayloadSearchOptions::limitGuess, exact costates with the seed):
+// mp_guess, the direct method's limit on the seed's coarse mesh, is asked for after mp_min.
+// While half the distance to it is longer than the paper's step, the walk strides that far
+// (each stride warm-started and retried from the seed like any step; the first refused stride
+// ends the approach, nothing is halved); then the paper's steps and halvings. A walk that ends
+// more than max(e, 1 %) below mp_guess jumps once to mp_guess − max(step, 2 %·mp_guess) (then,
+// if that fails, 10 % below: kGuessMargins), seeded without a neighbour, and walks on
+// from there when accepted: every payload below an accepted one carries (a motion's torques
+// are affine in mp and its bounds do not depend on mp). The paper's costates do not get it:
+// the seed is an extremal of the exact formulation, and the paper formulation's branch ends
+// below the limit, so its walk stays the paper's.
+//
 // How the search ended (searchEnd):
 //  - "fold": the branch of extremals followed from mp_min ends at mp_max: the sensitivity
 //    of the solution to the payload, σ = max |Δy_r| / (scale_r · Δmp) between accepted
@@ -44,6 +56,12 @@ struct PayloadSearchOptions {
   bool failFast = true;
   int maxSolves = 500;
   OcpSolveOptions solve;  // per payload (its cancel flag and progress are used too)
+  // The guess: the direct limit (kg) of `problem` on a coarse mesh, `first` the solution at
+  // mp_min; NaN when there is none or when `cancel` was set
+  // (direct::useDirectSeed(PayloadSearchOptions&)).
+  std::function<double(const OptimalControlProblem& problem, const OcpResult& first,
+                       const std::atomic<bool>* cancel)>
+      limitGuess;
   // Called with each accepted payload's solution as it is found.
   std::function<void(const std::shared_ptr<const OcpResult>&)> onAccepted;
   // Called after each attempt with its result and whether the payload was accepted.
@@ -55,6 +73,13 @@ struct PayloadSearchOptions {
 // since that payload, far beyond the variation of σ along a regular stretch of the branch
 // (within a factor 2 on the paper's case away from its end).
 constexpr double kFoldGrowth = 4.0;
+
+// The jump to the guess lands these fractions below mp_guess (at least a step below), the
+// second when the first fails: the seed mesh's limit differs from the refined one by a few
+// tenths of a percent on the shipped arms (docs/performance.md), and the extremals just below
+// the limit are the hardest to converge (the Panda's converge from the seed at 19 kg, 6 %
+// below its limit, not at 19.7 kg, 2.5 % below).
+constexpr double kGuessMargins[] = {0.02, 0.1};
 
 struct PayloadSearchResult {
   bool found = false;  // at least mp_min is feasible
@@ -78,6 +103,11 @@ struct PayloadSearchResult {
   // The fail-fast search showed no end, so it was walked again from its mp_max with a second
   // mesh for every attempt (PayloadSearchOptions::failFast).
   bool thoroughPass = false;
+  // The guess (above): the coarse direct limit asked for (NaN: none), the payload the jump
+  // tried last (NaN when there was no jump), and whether a jump was accepted.
+  double limitGuess = NAN;  // kg
+  double guessTried = NAN;  // kg
+  bool guessAccepted = false;
   std::vector<double> accepted;                        // kg, in order
   std::vector<std::shared_ptr<const OcpResult>> runs;  // the accepted solutions, same order
   Eigen::VectorXd saturationFraction;                  // of the final trajectory, per motor

@@ -62,14 +62,15 @@ add_test(NAME cli.sweep.bad_param
   COMMAND sh -c "\"$<TARGET_FILE:payload-cli>\" sweep \"${PROJECT_SOURCE_DIR}/models/twolink/twolink.json\" --param weights.W3 --values 0,1 2>&1; echo exit=$?")
 set_tests_properties(cli.sweep.bad_param PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "weights\\.W3: unknown key.*exit=2")
 set_tests_properties(cli.sweep.bad_param PROPERTIES FAIL_REGULAR_EXPRESSION "mp_max")
-# A parallel sweep prints the same payloads as a serial one, and Table 3's paper column.
+# A parallel sweep prints the same payloads as a serial one, and Table 3's paper column (the exact
+# points within e = 0.01 kg of the direct limit, 6.003 kg at W2 = 0).
 add_test(NAME cli.sweep.serial_equals_parallel
   COMMAND sh -c "p=\"${PROJECT_SOURCE_DIR}/models/twolink/twolink.json\"; cli=\"$<TARGET_FILE:payload-cli>\"; \
 a=$(\"$cli\" sweep \"$p\" --param weights.W2 --values 0,0.05 --costates paper,exact --threads 1 --json | grep -o '\"mp_max\":[^,]*'); \
 b=$(\"$cli\" sweep \"$p\" --param weights.W2 --values 0,0.05 --costates paper,exact --threads 2 --json | grep -o '\"mp_max\":[^,]*'); \
 test -n \"$a\" && test \"$a\" = \"$b\" && echo $a")
 set_tests_properties(cli.sweep.serial_equals_parallel PROPERTIES LABELS app
-  PASS_REGULAR_EXPRESSION "\"mp_max\":5\\.5[0-6][0-9]* \"mp_max\":6\\.0[0-9]* \"mp_max\":5\\.9[0-9]* \"mp_max\":6\\.0")
+  PASS_REGULAR_EXPRESSION "\"mp_max\":5\\.5[0-6][0-9]* \"mp_max\":(5\\.99|6\\.0)[0-9]* \"mp_max\":5\\.9[0-9]* \"mp_max\":(5\\.99|6\\.0)")
 # payload-cli limit --trajectory-csv: the trajectory at mp_limit in solve's CSV format (header, q0/qf rows,
 # torques within [Uminus, Uplus], payload at the tip, the dynamics at mp_limit).
 find_package(Python3 COMPONENTS Interpreter)

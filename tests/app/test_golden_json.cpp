@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -153,6 +154,9 @@ void differences(const json& expected, const json& actual, const std::string& pa
 std::string goldenPath(const char* name) {
   return std::string(PAYLOAD_SOURCE_DIR) + "/tests/app/expected/" + name + ".json";
 }
+
+// The case's name in test names and messages (not its bytes).
+void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
 
 class GoldenJson : public ::testing::TestWithParam<GoldenCase> {};
 

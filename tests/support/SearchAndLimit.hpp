@@ -10,16 +10,18 @@
 #include "core/io/ProjectOptions.hpp"
 #include "core/io/ProjectProblem.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
+#include "core/sim/OpenLoopReplay.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 namespace payload::testing {
 
 // The project's own search options (its accuracy e among them), exact costates, the
-// direct-seeded start; `problem` receives the problem searched.
+// direct-seeded start and the direct limit's guess; `problem` receives the problem searched.
 inline PayloadSearchResult exactSearch(const std::string& project, const std::vector<std::string>& overrides,
                                        OptimalControlProblem* problem = nullptr,
                                        PayloadSearchOptions* options = nullptr) {
@@ -27,7 +29,7 @@ inline PayloadSearchResult exactSearch(const std::string& project, const std::ve
   all.push_back("solver.costates=\"exact\"");
   const LoadedProblem l = loadProblemFile(std::string(PAYLOAD_SOURCE_DIR) + "/" + project, all);
   PayloadSearchOptions o = payloadSearchOptionsFrom(l.project.solver);
-  direct::useDirectSeed(o.solve);
+  direct::useDirectSeed(o);  // with the direct limit's guess, as payload-cli maxpayload
   if (problem) *problem = l.problem;
   if (options) *options = o;
   return findMaxPayload(l.problem, o);
@@ -55,5 +57,27 @@ inline double directLimit(const OptimalControlProblem& p, const OcpResult* indir
 
 // max(e, 1 %) of the limit, kg.
 inline double tolerance(double limit, double accuracy) { return std::max(accuracy, 0.01 * limit); }
+
+// Whether the search met the direct limit: within max(e, 1 %) of it, or above it with a motion
+// of its own that the forward dynamics confirm (its torques, replayed open loop, follow it and
+// end at Xf to ε: then the direct limit is a local maximum below a motion that exists; the
+// payload problem has one per homotopy class of motions). "" when met, else why not.
+inline std::string limitMismatch(const PayloadSearchResult& r, double mpLimit, const PayloadSearchOptions& o) {
+  const double tol = tolerance(mpLimit, o.accuracy);
+  char text[300];
+  if (std::abs(r.mpMax - mpLimit) <= tol) return "";
+  if (r.mpMax < mpLimit) {
+    std::snprintf(text, sizeof text, "mp_max %.4f kg is %.4f kg below the direct limit %.4f kg (tolerance %.4f)",
+                  r.mpMax, mpLimit - r.mpMax, mpLimit, tol);
+    return text;
+  }
+  const sim::ReplayResult replay = r.final() ? sim::replayOpenLoop(*r.final()) : sim::ReplayResult{};
+  if (replay.followsOpenLoop() && replay.terminalError <= o.epsilon) return "";
+  std::snprintf(text, sizeof text,
+                "mp_max %.4f kg is above the direct limit %.4f kg and its motion does not replay (deviation %.3g, "
+                "Eq. 26 %.3g)",
+                r.mpMax, mpLimit, replay.maxDeviation(), replay.terminalError);
+  return text;
+}
 
 }  // namespace payload::testing

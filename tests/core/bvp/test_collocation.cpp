@@ -212,6 +212,13 @@ TEST(Collocation, RefinementAddsAndRemovesNodes) {
   EXPECT_NEAR(newT(6), t(1) + 4 * (t(2) - t(1)) / 5, 1e-15);
   EXPECT_NEAR(newT(9), 0.5 * (t(3) + t(6)), 1e-15);
   for (int k = 0; k < newT.size(); ++k) EXPECT_NEAR(newY(0, k), std::pow(newT(k), 3), 1e-14);
+
+  // Split only (the meshes after CollocationOptions::mergeMeshes): the same splits, the quiet
+  // run kept, every old node still there.
+  refineMesh(t, y, f, residuals, 1e-3, newT, newY, false);
+  ASSERT_EQ(newT.size(), 7 + 1 + 4);
+  for (int i = 0; i < t.size(); ++i)
+    EXPECT_TRUE((newT.array() == t(i)).any()) << "node " << i << " at " << t(i) << " was removed";
 }
 
 TEST(Collocation, JacobianMatchesFiniteDifferences) {

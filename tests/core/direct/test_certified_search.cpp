@@ -52,7 +52,11 @@ TEST(CertifiedSearch, ExactMeetsTheDirectLimitOnTheTwoAndThreeLinkArms) {
 
 // Twenty tasks of the paper's arm, endpoints and travel time drawn with a fixed seed
 // (q1 ∈ [0°, 180°], q2 ∈ [−150°, 0°], tf ∈ [0.8, 1.5] s, at rest at both ends). Each is
-// reachable: the direct method finds a motion for some payload ≥ 0.
+// reachable: the direct method finds a motion for some payload ≥ 0. Met: within max(e, 1 %)
+// of the limit, or above it with a motion the open-loop replay confirms (one task,
+// q0 = (32.7°, −23.4°), qf = (160°, −29°), tf = 1.09 s: 1.92 kg, where IPOPT's limit on these
+// meshes is a local maximum at 1.26 kg; its 20-interval mesh warm from the indirect motion
+// gives 1.90 kg, the finer meshes fall back to 1.26).
 TEST(CertifiedSearch, RandomTwoLinkTasksMeetTheDirectLimit) {
   std::mt19937 random(17);
   std::uniform_real_distribution<double> q1(0.0, 180.0), q2(-150.0, 0.0), time(0.8, 1.5);
@@ -69,13 +73,15 @@ TEST(CertifiedSearch, RandomTwoLinkTasksMeetTheDirectLimit) {
     std::snprintf(qf, sizeof qf, "task.qf=[%.1f,%.1f]", b1, b2);
     std::snprintf(tf, sizeof tf, "task.tf=%.2f", t);
     OptimalControlProblem p;
-    const PayloadSearchResult r = exactSearch(kPaper, {q0, qf, tf}, &p);
+    PayloadSearchOptions o;
+    const PayloadSearchResult r = exactSearch(kPaper, {q0, qf, tf}, &p, &o);
     const std::string name = std::string(q0) + " " + qf + " " + tf;
     const double mpLimit = directLimit(p, r.final().get(), nullptr, true);
     ASSERT_TRUE(std::isfinite(mpLimit)) << name << ": not reachable";
     ASSERT_TRUE(r.found) << name << ": " << r.message;
-    EXPECT_NEAR(r.mpMax, mpLimit, tolerance(mpLimit, 0.01)) << name << ": " << r.searchEndEvidence;
-    if (std::abs(r.mpMax - mpLimit) <= tolerance(mpLimit, 0.01)) ++met;
+    const std::string mismatch = testing::limitMismatch(r, mpLimit, o);
+    EXPECT_EQ(mismatch, "") << name << ": " << r.searchEndEvidence;
+    if (mismatch.empty()) ++met;
   }
   EXPECT_EQ(met, 20);
 }

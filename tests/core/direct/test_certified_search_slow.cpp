@@ -1,13 +1,16 @@
 // The certified search on the arms whose searches take seconds rather than tenths: the PUMA 560
-// (6 joints) over two travel times, and twenty random three-link tasks, each against the
-// direct method's limit for the same problem (tests/support/SearchAndLimit.hpp). Label
-// `slow`: registered in the default build only (about a minute there).
+// (6 joints) over two travel times, a six-joint arm with a gripper, and twenty random
+// three-link tasks, each against the direct method's limit for the same problem
+// (tests/support/SearchAndLimit.hpp). Label `slow`: registered in the default build only
+// (about two minutes there).
 
 #include "core/direct/SearchEnd.hpp"
+#include "core/ocp/OcpSolver.hpp"
 #include "tests/support/SearchAndLimit.hpp"
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -42,6 +45,32 @@ TEST(CertifiedSearchSlow, Puma560ExactMeetsTheLimitAndRisesWithTheTravelTime) {
   }
 }
 
+// The six-joint cross-check arm of tests/core/data/arms (a world link, tool0, a gripper off the
+// chain with a mimic finger, placeholder wrist inertias; not a shipped model). Its seeded
+// solve at 8 kg converges only with split-only meshes (the mesh cycled at 190 nodes until the
+// mesh cap before), and the search with the first guess reaches at least 95 % of the direct
+// limit (its branch ends 2 % below it, docs/solvers.md; walked from mp_min it ended at 58 %).
+TEST(CertifiedSearchSlow, SixJointArmWithAGripperComesNearTheLimit) {
+  const char* project = "tests/core/data/arms/six_dof_gripper.json";
+  const LoadedProblem loaded = loadProblemFile(std::string(PAYLOAD_SOURCE_DIR) + "/" + project, {"payload.mp=8"});
+  OcpSolveOptions solve = payloadSearchOptionsFrom(loaded.project.solver).solve;
+  direct::useDirectSeed(solve);
+  const OcpResult at8 = solveOcp(loaded.problem, solve);
+  EXPECT_TRUE(at8.converged()) << at8.bvp.message;
+
+  OptimalControlProblem p;
+  PayloadSearchOptions o;
+  const PayloadSearchResult r = exactSearch(project, {}, &p, &o);
+  ASSERT_TRUE(r.found) << r.message;
+  EXPECT_TRUE(r.guessAccepted) << r.searchEndEvidence;
+  const double mpLimit = directLimit(p, r.final().get(), nullptr, true, 150);
+  ASSERT_TRUE(std::isfinite(mpLimit));
+  EXPECT_GE(r.mpMax, 0.95 * mpLimit) << r.searchEndEvidence;
+  EXPECT_LE(r.mpMax, mpLimit + tolerance(mpLimit, o.accuracy));  // no motion carries more
+  std::printf("six-joint arm: exact %.4f kg (%d solves), limit on 150 intervals %.4f kg\n", r.mpMax, r.solves,
+              mpLimit);
+}
+
 // Twenty three-link tasks drawn with a fixed seed (waist ∈ [−90°, 90°], shoulder ∈ [0°, 80°],
 // elbow ∈ [−120°, −10°], tf ∈ [0.8, 1.5] s, at rest at both ends). Where the direct method
 // finds a motion the exact search meets its limit; where it finds none even at mp = 0 the
@@ -69,7 +98,9 @@ TEST(CertifiedSearchSlow, RandomThreeLinkTasksMeetTheDirectLimit) {
     OptimalControlProblem p;
     PayloadSearchOptions o;
     const PayloadSearchResult r = exactSearch("models/threelink/threelink.json", {q0, qf, tf}, &p, &o);
+    const auto limitStart = std::chrono::steady_clock::now();
     const double mpLimit = directLimit(p, r.final().get(), nullptr, true);
+    const double limitTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - limitStart).count();
     if (!std::isfinite(mpLimit)) {
       EXPECT_FALSE(r.found) << name << ": the search found " << r.mpMax << " kg where the direct method found no motion";
       continue;
@@ -77,9 +108,11 @@ TEST(CertifiedSearchSlow, RandomThreeLinkTasksMeetTheDirectLimit) {
     ++reachable;
     ASSERT_TRUE(r.found) << name << ": " << r.status << ", " << r.message;
     EXPECT_NE(r.status, "infeasible") << name;
-    EXPECT_NEAR(r.mpMax, mpLimit, tolerance(mpLimit, o.accuracy)) << name << ": " << r.searchEndEvidence;
-    if (std::abs(r.mpMax - mpLimit) <= tolerance(mpLimit, o.accuracy)) ++met;
-    std::printf("%s: exact %.4f kg (%s), limit %.4f kg\n", name.c_str(), r.mpMax, r.searchEnd.c_str(), mpLimit);
+    const std::string mismatch = testing::limitMismatch(r, mpLimit, o);
+    EXPECT_EQ(mismatch, "") << name << ": " << r.searchEndEvidence;
+    if (mismatch.empty()) ++met;
+    std::printf("%s: exact %.4f kg (%s, %d solves, %.2f s), limit %.4f kg (%.2f s)\n", name.c_str(), r.mpMax,
+                r.searchEnd.c_str(), r.solves, r.time_s, mpLimit, limitTime);
   }
   std::printf("%d of 20 tasks reachable, %d met the limit\n", reachable, met);
   EXPECT_GE(reachable, 10) << "the draw should give mostly reachable tasks";

@@ -218,8 +218,12 @@ TEST(DirectLimit, EnforcesTheUrdfSpeedAndEffortLimits) {
     ASSERT_EQ(r.intervals, 20) << which << ": " << r.message;
     const auto violations = limitViolations(*model, r.q, r.qd, r.U);
     for (const auto& v : violations) {
-      if (bounded.constraints.jointVelocity) EXPECT_LT(v.velocity, 1e-4) << which << " " << v.joint;  // deg/s
-      if (bounded.constraints.torque) EXPECT_LT(v.torque, 1e-4) << which << " " << v.joint;           // N·m
+      if (bounded.constraints.jointVelocity) {
+        EXPECT_LT(v.velocity, 1e-4) << which << " " << v.joint;  // deg/s
+      }
+      if (bounded.constraints.torque) {
+        EXPECT_LT(v.torque, 1e-4) << which << " " << v.joint;  // N·m
+      }
     }
     if (std::string(which) == "velocity") EXPECT_LE(r.qd.cwiseAbs().maxCoeff(), 0.8 * peakSpeed + 1e-6);
     else EXPECT_LE(r.U.cwiseAbs().maxCoeff(), 0.8 * peakTorque + 1e-6);
