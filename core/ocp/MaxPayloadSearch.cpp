@@ -310,8 +310,11 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
         keep(std::move(r));
         return true;
       }
+      if (r.bvp.status == bvp::BvpStatus::Cancelled || stopped()) {
+        out.status = "cancelled";
+        return false;
+      }
       ++out.failedSolves;
-      if (r.bvp.status == bvp::BvpStatus::Cancelled || stopped()) return false;
     }
     return false;
   };

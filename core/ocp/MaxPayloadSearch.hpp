@@ -78,7 +78,7 @@ constexpr double kFoldGrowth = 4.0;
 // second when the first fails: the seed mesh's limit differs from the refined one by a few
 // tenths of a percent on the shipped arms (docs/performance.md), and the extremals just below
 // the limit are the hardest to converge (the Panda's converge from the seed at 19 kg, 6 %
-// below its limit, not at 19.7 kg, 2.5 % below).
+// below its limit, not at 19.74 kg, 2.2 % below).
 constexpr double kGuessMargins[] = {0.02, 0.1};
 
 struct PayloadSearchResult {

@@ -29,7 +29,9 @@ cmp a.cut c.cut || { echo "the resumed map differs"; exit 1; }
 "$cli" map "$project" $grid --threads 1 --csv d.csv > /dev/null 2> d.log &
 pid=$!
 n=0
-while [ "$n" -lt 200 ] && ! grep -q '^\[' d.log 2>/dev/null; do sleep 0.02; n=$((n + 1)); done
+# Up to 30 s for the first cell: on a loaded machine the process may not even have set its
+# SIGINT handler after a few seconds, and a signal then would kill it (exit 130).
+while [ "$n" -lt 1500 ] && ! grep -q '^\[' d.log 2>/dev/null; do sleep 0.02; n=$((n + 1)); done
 kill -INT "$pid"
 status=0
 wait "$pid" || status=$?

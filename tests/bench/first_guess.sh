@@ -31,10 +31,11 @@ echo "| project | --no-first-guess: mp_max (kg), end, solves, time | default: mp
 echo "|---|---|---|---|"
 for p in "${projects[@]}"; do
   exact=(--set 'solver.costates="exact"' --json)
-  before=$("$cli" maxpayload "$p" "${exact[@]}" --no-first-guess 2> /dev/null | summary || echo "failed")
-  after=$("$cli" maxpayload "$p" "${exact[@]}" 2> /dev/null | summary || echo "failed")
-  limit=$(timeout "$limit_s" "$cli" limit "$p" --json 2> /dev/null |
-          /usr/bin/python3 -c 'import json, sys; d = json.load(sys.stdin); print("%.3f, %s" % (d["mp_limit"], d["status"]))' ||
+  before=$( ("$cli" maxpayload "$p" "${exact[@]}" --no-first-guess 2> /dev/null || true) | summary || echo "failed")
+  after=$( ("$cli" maxpayload "$p" "${exact[@]}" 2> /dev/null || true) | summary || echo "failed")
+  # limit exits 1 when its refinement did not converge: its JSON still says where it stopped.
+  limit=$( (timeout "$limit_s" "$cli" limit "$p" --json 2> /dev/null || true) |
+          /usr/bin/python3 -c 'import json, sys; d = json.load(sys.stdin); print("%.3f, %s" % (d["mp_limit"], d["status"]))' 2> /dev/null ||
           echo "not run to the end")
   echo "| $p | $before | $after | $limit |"
 done
