@@ -44,6 +44,8 @@ const std::vector<GoldenCase>& cases() {
       {"maxpayload_twolink", {"maxpayload", "models/twolink/twolink.json", "--json"}},
       {"maxpayload_twolink_exact_certify",
        {"maxpayload", "models/twolink/twolink.json", "--set", "solver.costates=\"exact\"", "--certify", "--json"}},
+      {"maxpayload_twolink_exact_paper_steps",
+       {"maxpayload", "models/twolink/twolink.json", "--set", "solver.costates=\"exact\"", "--no-first-guess", "--json"}},
       {"maxpayload_threelink", {"maxpayload", "models/threelink/threelink.json", "--json"}},
       {"limit_twolink", {"limit", "models/twolink/twolink.json", "--json"}},
       {"sweep_twolink_w2",
