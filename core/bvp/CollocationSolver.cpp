@@ -21,7 +21,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-
 std::string format(const char* pattern, double a, double b = 0.0) {
   char buffer[256];
   std::snprintf(buffer, sizeof buffer, pattern, a, b);

@@ -38,7 +38,7 @@ struct CollocationOptions {
   // Meshes on which three quiet intervals may still be merged into two; later meshes only
   // split. Where a switch of a saturated control moves from mesh to mesh, splitting there and
   // merging elsewhere can keep the mesh the same size until maxMeshIterations (seen on a
-  // six-joint arm: 190 nodes for 30 meshes, converged on the next once only split).
+  // six-joint arm: 190 nodes for 30 meshes; split only, it converged on the next mesh).
   int mergeMeshes = 12;
   double maxTime_s = 60.0;  // wall-time cap, s
   // Threads evaluating f at the nodes, midpoints and residual-check points (1: serial).
