@@ -1,5 +1,7 @@
 #include "core/direct/DirectSeed.hpp"
 
+#include "core/ocp/MaxPayloadSearch.hpp"
+
 #include "core/direct/HermiteSimpsonNlp.hpp"
 #include "core/direct/IpoptSolve.hpp"
 

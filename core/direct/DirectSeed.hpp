@@ -24,13 +24,16 @@
 
 #include "core/direct/DirectLimit.hpp"
 #include "core/ocp/OcpResult.hpp"
-#include "core/ocp/MaxPayloadSearch.hpp"
 #include "core/ocp/OcpSolver.hpp"
 
 #include <Eigen/Core>
 
 #include <atomic>
 #include <string>
+
+namespace payload {
+struct PayloadSearchOptions;
+}
 
 namespace payload::direct {
 

@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
 namespace payload {
 
@@ -149,7 +148,7 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
       solve.coldAfterWarm = false;
       if (failFast) {
         solve.maxFailedMeshes = 1;
-        solve.mergeMeshes = std::numeric_limits<int>::max();
+        solve.mergeEveryMesh = true;
       }
     }
     OcpResult r = solveOcp(p, solve, warm);
@@ -220,6 +219,8 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
   }
   auto keep = [&](OcpResult&& r) {
     auto shared = std::make_shared<const OcpResult>(std::move(r));
+    // A refused stride, or the walk's end before a jump, passed since: not a failure above.
+    if (out.failedAbove <= shared->problem.mp) out.failedAbove = NAN;
     out.accepted.push_back(shared->problem.mp);
     out.runs.push_back(shared);
     if (options.onAccepted) options.onAccepted(shared);
@@ -270,7 +271,6 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
       }
       if (acceptable(r)) {
         mp += next;
-        if (out.failedAbove <= mp) out.failedAbove = NAN;  // a refused stride, passed since
         out.sensitivity.push_back(payloadSensitivity(*out.runs.back(), r));
         keep(std::move(r));
       } else {
@@ -279,7 +279,7 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
           break;
         }
         ++out.failedSolves;
-        if (!(mp + next >= out.failedAbove)) out.failedAbove = mp + next;
+        out.failedAbove = mp + next;
         if (approach) {
           approach = false;  // a stride refused: on with the paper's steps
         } else {
@@ -305,7 +305,6 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
       if (acceptable(r)) {
         out.guessAccepted = true;
         mp = target;
-        if (out.failedAbove <= mp) out.failedAbove = NAN;
         out.sensitivity.push_back(NAN);  // not a step along the branch: no σ
         keep(std::move(r));
         return true;

@@ -106,7 +106,7 @@ class Attempts {
     c.maxNodes = options_.nodeCap;
     c.maxNewtonIterations = options_.maxNewtonIterations;
     c.maxFailedMeshes = options_.maxFailedMeshes;
-    c.mergeMeshes = options_.mergeMeshes;
+    if (options_.mergeEveryMesh) c.mergeMeshes = c.maxMeshIterations;
     c.threads = options_.threads;
     c.maxTime_s = std::max(1e-3, options_.timeCap - elapsed(start_));
     c.cancel = options_.cancel;

@@ -62,7 +62,9 @@ struct OcpSolveOptions {
   bool continuation = true;       // try the loosened-limits path when the cold start fails
   bool coldAfterWarm = true;      // try a cold start when a warm one fails
   int maxFailedMeshes = 2;        // collocation: meshes in a row on which Newton may fail
-  int mergeMeshes = 12;           // collocation: meshes that may merge quiet intervals (bvp::CollocationOptions)
+  // collocation: merge quiet intervals on every mesh, not only the first
+  // bvp::CollocationOptions::mergeMeshes (the search's fail-fast attempts)
+  bool mergeEveryMesh = false;
   int maxContinuationSteps = 200;
   int threads = 1;  // collocation: threads evaluating f (bvp::CollocationOptions::threads)
   const std::atomic<bool>* cancel = nullptr;

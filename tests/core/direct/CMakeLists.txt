@@ -19,7 +19,8 @@ if(NOT PAYLOAD_ARCH)
   target_link_libraries(core_direct_kdl_tests PRIVATE ${orocos_kdl_LIBRARIES})
 endif()
 
-# The certified search on the PUMA 560 and on random three-link tasks (about a minute): label
+# The certified search on the PUMA 560, a six-joint arm with a gripper and random three-link
+# tasks (about three minutes of one core): label
 # `slow`, in the default build only; the sanitizer builds run the same code paths on the
 # two-link cases of core_direct_tests.
 if(NOT PAYLOAD_SANITIZE)

@@ -2,7 +2,7 @@
 // (6 joints) over two travel times, a six-joint arm with a gripper, and twenty random
 // three-link tasks, each against the direct method's limit for the same problem
 // (tests/support/SearchAndLimit.hpp). Label `slow`: registered in the default build only
-// (about two minutes there).
+// (about three minutes of one core there).
 
 #include "core/direct/SearchEnd.hpp"
 #include "core/ocp/OcpSolver.hpp"
