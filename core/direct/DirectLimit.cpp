@@ -133,6 +133,9 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
       const double tolGuess = std::max(options.refineTol, options.refineRelTol * std::abs(mpGuess));  // kg
       nlp->setTorqueRegularisation(options.torqueRegularisation * tolGuess / (n * problem.tf));       // kg/s
     }
+    if (options.settleFraction > 0.0)
+      nlp->setSettledStop(options.settleFraction * options.refineTol, options.settleFraction * options.refineRelTol,
+                          options.settleWindow, 1e-8);
     IpoptSettings settings{options.tol, options.maxIterations, left, options.exactHessian};
     settings.timingStatistics = options.timingStatistics;
     const Ipopt::ApplicationReturnStatus status = solveWithIpopt(nlp, settings);
@@ -142,7 +145,7 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
     mesh.iterations = nlp->iterations();
     mesh.time_s = seconds(meshStart);
     mesh.largestDefect = nlp->largestDefect();
-    mesh.status = ipoptStatusName(status);
+    mesh.status = nlp->stoppedSettled() ? "settled" : ipoptStatusName(status);
     mesh.regularisation = nlp->torqueRegularisationValue();
     {
       const Eigen::VectorXd widths = nodes.tail(intervals) - nodes.head(intervals);
@@ -150,7 +153,8 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
       mesh.largestInterval = widths.maxCoeff();
     }
     result.iterations += mesh.iterations;
-    const bool solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+    const bool solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level ||
+                        nlp->stoppedSettled();
     if (!solved) {
       result.meshes.push_back(mesh);
       const bool cancelled = status == Ipopt::User_Requested_Stop ||

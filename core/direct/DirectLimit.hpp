@@ -84,6 +84,11 @@ struct LimitOptions {
   // moved mp_limit by less than 1e-4 kg on the shipped arms and took up to 30× the
   // iterations on fine meshes (the PUMA at 160 intervals: 37 iterations against > 1000).
   double tol = 1e-6;
+  // Each mesh's IPOPT run also ends once mp has settled: over `settleWindow` iterations it
+  // spread by at most settleFraction·tol (tol of the refinement above, in kg) with the defects
+  // within 1e-8 (HermiteSimpsonNlp::setSettledStop). 0: IPOPT's own test only.
+  double settleFraction = 0.02;
+  int settleWindow = 10;
   bool exactHessian = true;  // else IPOPT's limited-memory quasi-Newton Hessian
   double timeCap = 600.0;    // s, whole computation (IPOPT max_cpu_time per mesh too)
   const std::atomic<bool>* cancel = nullptr;
@@ -96,7 +101,7 @@ struct MeshSolve {
   int iterations = 0;
   double time_s = 0.0;
   double largestDefect = 0.0;
-  std::string status;                                    // IPOPT's return, e.g. "solved", "acceptable"
+  std::string status;  // IPOPT's return, e.g. "solved", "acceptable", or "settled" (LimitOptions::settleFraction)
   double errorEstimate = NAN;                            // kg, Σ ε_k on this mesh (NaN: not solved)
   double regularisation = 0.0;                           // kg, ε ∫ Σ (U/K1)² dt at the solution
   double smallestInterval = 0.0, largestInterval = 0.0;  // s

@@ -475,14 +475,32 @@ bool HermiteSimpsonNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt
   return e == nele_hess;
 }
 
-bool HermiteSimpsonNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter,
+void HermiteSimpsonNlp::setSettledStop(double spread_kg, double spreadRel, int window, double defectTol) {
+  settleSpread_ = objective_ == Objective::MaximisePayload ? spread_kg : 0.0;
+  settleRel_ = spreadRel;
+  settleWindow_ = std::max(1, window);
+  settleDefect_ = defectTol;
+}
+
+bool HermiteSimpsonNlp::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter,
                                               Ipopt::Number obj_value, Ipopt::Number, Ipopt::Number,
                                               Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                                              Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
-                                              Ipopt::IpoptCalculatedQuantities*) {
+                                              Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData* ip_data,
+                                              Ipopt::IpoptCalculatedQuantities* ip_cq) {
   iterations_ = iter;
   if (onIteration_) onIteration_(iter, objective_ == Objective::MaximisePayload ? -obj_value : obj_value);
-  return !(cancel_ && cancel_->load(std::memory_order_relaxed));
+  if (cancel_ && cancel_->load(std::memory_order_relaxed)) return false;
+  if (settleSpread_ <= 0.0 || mode != Ipopt::RegularMode || !ip_data || !ip_cq) return true;
+  // The settled test (setSettledStop): the objective's spread over the window, then μ and the
+  // unscaled defects of the current iterate.
+  recentObjective_.push_back(obj_value);
+  if (static_cast<int>(recentObjective_.size()) > settleWindow_ + 1) recentObjective_.erase(recentObjective_.begin());
+  if (static_cast<int>(recentObjective_.size()) <= settleWindow_) return true;
+  const auto [lo, hi] = std::minmax_element(recentObjective_.begin(), recentObjective_.end());
+  if (*hi - *lo > std::max(settleSpread_, settleRel_ * std::abs(obj_value)) || ip_data->curr_mu() > 1e-7) return true;
+  if (ip_cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_MAX) > settleDefect_) return true;
+  settled_ = true;
+  return false;
 }
 
 void HermiteSimpsonNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index nx, const Ipopt::Number* x,

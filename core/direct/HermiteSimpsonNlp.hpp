@@ -77,6 +77,17 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
   // ε ∫ Σ (U/K1)² dt at the solution, kg.
   double torqueRegularisationValue() const;
 
+  // MaximisePayload only: stop once mp has settled, i.e. over the last `window` iterations
+  // the objective (−mp plus the effort term) spread by at most max(spread_kg, spreadRel·mp)
+  // (kg) while the largest
+  // unscaled defect is at most `defectTol` and the barrier parameter μ at most 1e-7. At a
+  // bang-bang limit IPOPT's own test (tol on the scaled KKT error) can crawl for a hundred
+  // iterations that move mp by thousandths of the payload accuracy (docs/performance.md).
+  // IPOPT then returns User_Requested_Stop with the settled iterate; stoppedSettled() tells it
+  // from a cancellation. spread_kg ≤ 0: IPOPT's own test only.
+  void setSettledStop(double spread_kg, double spreadRel, int window, double defectTol);
+  bool stoppedSettled() const { return settled_; }
+
   int intervals() const { return N_; }
   const Eigen::VectorXd& nodes() const { return nodes_; }  // s, N+1
   // The collocation points t_2k = t_k (nodes), t_2k+1 = t_k + h_k/2, s.
@@ -166,6 +177,12 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
   double mpGuess_;
   const std::atomic<bool>* cancel_;
   std::function<void(int, double)> onIteration_;
+  double settleSpread_ = 0.0;      // kg; 0: off
+  double settleRel_ = 0.0;         // of |mp|
+  int settleWindow_ = 0;           // iterations
+  double settleDefect_ = 0.0;      // rad, rad/s (unscaled defects)
+  std::vector<double> recentObjective_;  // the last settleWindow_ + 1 objective values
+  bool settled_ = false;
 
   DynamicsWorkspace ws_;
   ForwardDynamicsDerivatives d_;

@@ -29,7 +29,7 @@ for m in $models; do
       echo "$m [$cli] load $load: > $cap s (or failed: $out/$name.log)"
       continue
     fi
-    python3 - "$out/$name.json" "$(cat "$out/$name.time" 2>/dev/null || echo '?')" "$m" "$cli" "$load" <<'PY'
+    python3 - "$out/$name.json" "$(tail -n1 "$out/$name.time" 2>/dev/null || echo "?")" "$m" "$cli" "$load" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
 wall, m, cli, load = sys.argv[2:6]
