@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -181,6 +182,32 @@ TEST(DirectLimit, ConvergesUnderMeshRefinementFromEitherStart) {
   const direct::LimitResult warmed = direct::findPayloadLimit(p, coarseOptions(), &warm);
   ASSERT_TRUE(warmed.ok) << warmed.message;
   EXPECT_NEAR(warmed.mpLimit, cold.mpLimit, 1e-3);
+}
+
+// The settled stop (LimitOptions::settleFraction): on the PUMA 560 from the indirect
+// solution IPOPT's own test crawls at the end of the first mesh; the settled stop ends it
+// sooner with the same mp_limit to a fraction of the tolerance and the defects held.
+TEST(DirectLimit, SettledStopEndsTheCrawlWithTheSameLimit) {
+  const OptimalControlProblem p = testing::loadProblem("models/puma560/puma560.json");
+  const PayloadSearchResult indirect = findMaxPayload(p, PayloadSearchOptions{});
+  ASSERT_TRUE(indirect.final());
+  const direct::WarmStart warm = direct::warmStartFrom(*indirect.final());
+  direct::LimitOptions o;
+  o.intervals = 20;
+  o.maxRefinements = 0;
+  o.timeCap = 120.0;
+  o.settleFraction = 0.0;
+  const direct::LimitResult own = direct::findPayloadLimit(p, o, &warm);
+  o.settleFraction = 0.02;
+  const direct::LimitResult settled = direct::findPayloadLimit(p, o, &warm);
+  ASSERT_EQ(own.meshes.size(), 1u);
+  ASSERT_EQ(settled.meshes.size(), 1u);
+  EXPECT_NE(own.meshes[0].status, "settled");
+  EXPECT_EQ(settled.meshes[0].status, "settled");
+  EXPECT_LT(settled.iterations, own.iterations);
+  const double tol = std::max(o.refineTol, o.refineRelTol * own.mpLimit);  // kg
+  EXPECT_NEAR(settled.mpLimit, own.mpLimit, 0.1 * tol);
+  EXPECT_LE(settled.meshes[0].largestDefect, 1e-8);
 }
 
 TEST(DirectLimit, LongerTaskCarriesMore) {
