@@ -85,8 +85,7 @@ class Solver {
 };
 
 bool Solver::shouldStop() {
-  const BvpStatus limit = checkLimits(options_.cancel, start_, options_.maxTime_s, stats_.newtonIterations,
-                                      options_.maxNewtonIterations);
+  const BvpStatus limit = checkLimits(options_, start_, stats_.newtonIterations);
   if (limit == BvpStatus::Converged) return false;
   stopReason_ = limit;
   return true;
@@ -95,7 +94,7 @@ bool Solver::shouldStop() {
 void Solver::report(int meshIteration, double correction, const Eigen::VectorXd& t,
                     const Eigen::MatrixXd& Y) {
   if (!options_.progress) return;
-  CollocationProgress progress;
+  BvpProgress progress;
   progress.meshIteration = meshIteration;
   progress.newtonIteration = stats_.newtonIterations;
   progress.correction = correction;

@@ -7,6 +7,7 @@
 // Jacobian. Every loop is capped, and the cancellation flag is read at every Newton step.
 
 #include "core/bvp/BvpSolution.hpp"
+#include "core/bvp/SolveLimits.hpp"
 
 #include <Eigen/Core>
 
@@ -17,21 +18,10 @@ namespace payload::bvp {
 
 class BvpProblem;
 
-struct CollocationProgress {
-  int meshIteration = 0;      // 0 on the first mesh
-  int newtonIteration = 0;    // Newton steps so far, over all meshes
-  double correction = 0.0;    // scaled size of the last Newton correction
-  double maxResidual = -1.0;  // largest interval residual of the last mesh check, −1 before one
-  int nodes = 0;
-  const Eigen::VectorXd* t = nullptr;  // current mesh
-  const Eigen::MatrixXd* y = nullptr;  // current iterate, d × nodes
-};
-
-struct CollocationOptions {
-  double relTol = 1e-3;           // residual tolerance, relative
-  double absTol = 1e-6;           // residual threshold, absolute
-  int maxNodes = 2000;            // node cap: fail fast when refinement runs away
-  int maxNewtonIterations = 150;  // total over all meshes
+// relTol, absTol, maxNewtonIterations (total over all meshes), maxTime_s and cancel:
+// NewtonLimits (SolveLimits.hpp).
+struct CollocationOptions : NewtonLimits {
+  int maxNodes = 2000;  // node cap: fail fast when refinement runs away
   int maxNewtonPerMesh = 40;
   int maxMeshIterations = 40;
   int maxFailedMeshes = 2;  // consecutive meshes on which Newton fails before giving up
@@ -40,12 +30,10 @@ struct CollocationOptions {
   // merging elsewhere can keep the mesh the same size until maxMeshIterations (seen on a
   // six-joint arm: 190 nodes for 30 meshes; split only, it converged on the next mesh).
   int mergeMeshes = 12;
-  double maxTime_s = 60.0;  // wall-time cap, s
   // Threads evaluating f at the nodes, midpoints and residual-check points (1: serial).
   // Needs a problem that clone()s; the numbers are the serial ones bit for bit.
   int threads = 1;
-  const std::atomic<bool>* cancel = nullptr;
-  std::function<void(const CollocationProgress&)> progress;
+  std::function<void(const BvpProgress&)> progress;
 };
 
 // Solves from the initial mesh t (increasing, ≥ 2 points) and guess y (d × t.size()).

@@ -111,8 +111,7 @@ class Shooter {
 };
 
 bool Shooter::shouldStop() {
-  const BvpStatus limit = checkLimits(options_.cancel, start_, options_.maxTime_s, stats_.newtonIterations,
-                                      options_.maxNewtonIterations);
+  const BvpStatus limit = checkLimits(options_, start_, stats_.newtonIterations);
   if (limit == BvpStatus::Converged) return false;
   stopReason_ = limit;
   return true;
@@ -177,11 +176,11 @@ Shooter::Outcome Shooter::evaluate(const Eigen::MatrixXd& S, Eigen::VectorXd& F,
 
 void Shooter::report(double correction) {
   if (!options_.progress) return;
-  ShootingProgress progress;
+  BvpProgress progress;
   progress.newtonIteration = stats_.newtonIterations;
   progress.correction = correction;
   progress.maxResidual = lastResidual_;
-  progress.segments = M_;
+  progress.nodes = M_ + 1;
   progress.t = &tau_;
   progress.y = &S_;
   options_.progress(progress);

@@ -11,6 +11,7 @@
 
 #include "core/bvp/BvpSolution.hpp"
 #include "core/bvp/ShootingIntegrator.hpp"
+#include "core/bvp/SolveLimits.hpp"
 
 #include <Eigen/Core>
 
@@ -21,18 +22,11 @@ namespace payload::bvp {
 
 class BvpProblem;
 
-struct ShootingProgress {
-  int newtonIteration = 0;             // Newton steps so far
-  double correction = 0.0;             // scaled size of the last Newton correction
-  double maxResidual = -1.0;           // largest scaled matching/boundary defect at the last Jacobian point
-  int segments = 0;                    // M
-  const Eigen::VectorXd* t = nullptr;  // segment nodes τ (M + 1)
-  const Eigen::MatrixXd* y = nullptr;  // node values s, d × (M + 1)
-};
-
-struct ShootingOptions {
-  double relTol = 1e-3;  // BVP tolerance: Newton stops when its scaled correction is below relTol/10
-  double absTol = 1e-6;  // floor of the componentwise scales, absolute
+// NewtonLimits (SolveLimits.hpp): relTol, the BVP tolerance (Newton stops when its scaled
+// correction is below relTol/10); absTol, the floor of the componentwise scales; the Newton
+// cap (50 here), maxTime_s and cancel.
+struct ShootingOptions : NewtonLimits {
+  ShootingOptions() { maxNewtonIterations = 50; }
   // CVODES rtol = relTol · this (atol = rtol · each component's scale). 1e-2 is not
   // enough on the paper's case: the state–costate system amplifies the local errors
   // (docs/solvers.md has the figures).
@@ -42,16 +36,13 @@ struct ShootingOptions {
   // Sensitivities in CVODES' error test: exact transition matrices across the switches
   // (off: fewer steps, Newton on slightly inexact G_k).
   bool sensitivityErrorControl = true;
-  int maxNewtonIterations = 50;
-  double maxTime_s = 60.0;  // wall-time cap, s
   long maxStepsPerSegment = 20000;
   int maxSwitchesPerSegment = 200;
   int outputPointsPerSegment = 20;  // dense output: at least this many recorded points per segment
   // Optional switching functions (kinks of f): CVODES stops and restarts at their roots.
   SwitchingFunction switching;
   int switchingCount = 0;
-  const std::atomic<bool>* cancel = nullptr;
-  std::function<void(const ShootingProgress&)> progress;
+  std::function<void(const BvpProgress&)> progress;  // nodes: M + 1
 };
 
 // Solves from the guess (t increasing, ≥ 2 points; y d × t.size()); values between guess

@@ -95,36 +95,47 @@ class Attempts {
  public:
   Attempts(const OcpSolveOptions& options) : options_(options) {}
 
+  // The solve options' tolerances and caps as the BVP solver's, with the remaining time.
+  void limitsFor(bvp::NewtonLimits& limits) const {
+    limits.relTol = options_.tol;
+    limits.absTol = options_.absTol;
+    limits.maxNewtonIterations = options_.maxNewtonIterations;
+    limits.maxTime_s = std::max(1e-3, options_.timeCap - elapsed(start_));
+    limits.cancel = options_.cancel;
+  }
+
+  // The BVP solver's progress as the caller's OcpProgress of this attempt (empty when the
+  // caller asked for none).
+  std::function<void(const bvp::BvpProgress&)> progressFor(const std::string& stage, int step,
+                                                           double parameter) const {
+    if (!options_.progress) return {};
+    return [this, stage, step, parameter](const bvp::BvpProgress& bp) {
+      OcpProgress progress;
+      progress.stage = stage;
+      progress.continuationStep = step;
+      progress.parameter = parameter;
+      progress.newtonIteration = bp.newtonIteration;
+      progress.correction = bp.correction;
+      progress.residual = bp.maxResidual;
+      progress.nodes = bp.nodes;
+      progress.t = bp.t;
+      progress.y = bp.y;
+      options_.progress(progress);
+    };
+  }
+
   // One BVP solve of p from (t, y), with the remaining time budget.
   OcpResult solve(const OptimalControlProblem& p, const Eigen::VectorXd& t, const Eigen::MatrixXd& y,
                   const std::string& stage, int step, double parameter) {
     HamiltonianSystem system(p);
     if (options_.method == SolverMethod::Shooting) return shoot(system, p, t, y, stage, step, parameter);
     bvp::CollocationOptions c;
-    c.relTol = options_.tol;
-    c.absTol = options_.absTol;
+    limitsFor(c);
     c.maxNodes = options_.nodeCap;
-    c.maxNewtonIterations = options_.maxNewtonIterations;
     c.maxFailedMeshes = options_.maxFailedMeshes;
     if (options_.mergeEveryMesh) c.mergeMeshes = c.maxMeshIterations;
     c.threads = options_.threads;
-    c.maxTime_s = std::max(1e-3, options_.timeCap - elapsed(start_));
-    c.cancel = options_.cancel;
-    if (options_.progress) {
-      c.progress = [&](const bvp::CollocationProgress& cp) {
-        OcpProgress progress;
-        progress.stage = stage;
-        progress.continuationStep = step;
-        progress.parameter = parameter;
-        progress.newtonIteration = cp.newtonIteration;
-        progress.correction = cp.correction;
-        progress.residual = cp.maxResidual;
-        progress.nodes = cp.nodes;
-        progress.t = cp.t;
-        progress.y = cp.y;
-        options_.progress(progress);
-      };
-    }
+    c.progress = progressFor(stage, step, parameter);
     OcpResult result;
     result.problem = p;
     result.costateScale = system.costateScale();
@@ -139,12 +150,8 @@ class Attempts {
                   const Eigen::MatrixXd& y, const std::string& stage, int step, double parameter) {
     const int n = p.dof();
     bvp::ShootingOptions s;
-    s.relTol = options_.tol;
-    s.absTol = options_.absTol;
+    limitsFor(s);
     s.segments = options_.shootingSegments;
-    s.maxNewtonIterations = options_.maxNewtonIterations;
-    s.maxTime_s = std::max(1e-3, options_.timeCap - elapsed(start_));
-    s.cancel = options_.cancel;
     s.switchingCount = 2 * n;
     s.switching = [&system, n](double, const Eigen::VectorXd& yv, Eigen::VectorXd& g) {
       const ControlValue c = system.control(yv);
@@ -152,21 +159,7 @@ class Attempts {
       g.head(n) = c.unclipped - c.Uplus;
       g.tail(n) = c.unclipped - c.Uminus;
     };
-    if (options_.progress) {
-      s.progress = [&](const bvp::ShootingProgress& sp) {
-        OcpProgress progress;
-        progress.stage = stage;
-        progress.continuationStep = step;
-        progress.parameter = parameter;
-        progress.newtonIteration = sp.newtonIteration;
-        progress.correction = sp.correction;
-        progress.residual = sp.maxResidual;
-        progress.nodes = sp.segments + 1;
-        progress.t = sp.t;
-        progress.y = sp.y;
-        options_.progress(progress);
-      };
-    }
+    s.progress = progressFor(stage, step, parameter);
     OcpResult result;
     result.problem = p;
     result.costateScale = system.costateScale();

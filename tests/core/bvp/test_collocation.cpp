@@ -274,7 +274,7 @@ TEST(Collocation, CancelledFromTheProgressCallback) {
   int calls = 0;
   CollocationOptions options;
   options.cancel = &cancel;
-  options.progress = [&](const CollocationProgress& p) {
+  options.progress = [&](const BvpProgress& p) {
     ++calls;
     EXPECT_EQ(p.nodes, p.t->size());
     if (p.newtonIteration >= 2) cancel = true;

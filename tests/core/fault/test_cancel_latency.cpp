@@ -159,7 +159,7 @@ TEST(CancelLatency, MeshRefinement) {
     options.relTol = 1e-8;
     options.maxNodes = 100000;
     options.cancel = canceller.flag();
-    options.progress = [&](const payload::bvp::CollocationProgress& p) { spy.mesh_ = *p.t; };
+    options.progress = [&](const payload::bvp::BvpProgress& p) { spy.mesh_ = *p.t; };
     const auto start = Clock::now();
     const payload::bvp::BvpSolution r = payload::bvp::solveCollocation(spy, t, y, options);
     const double latency = canceller.returned();

@@ -206,9 +206,9 @@ TEST(Shooting, WarmStartFromCollocationTakesItsNodes) {
   options.segments = 5;
   int calls = 0;
   bool nodesOnMesh = true;
-  options.progress = [&](const ShootingProgress& p) {
+  options.progress = [&](const BvpProgress& p) {
     if (++calls > 1) return;
-    EXPECT_EQ(p.segments, 5);
+    EXPECT_EQ(p.nodes, 6);  // M + 1
     for (int k = 0; k < p.t->size(); ++k) {
       bool onMesh = false;
       for (int i = 0; i < collocation.nodes(); ++i) onMesh = onMesh || (*p.t)(k) == collocation.t(i);
@@ -271,7 +271,7 @@ TEST(Shooting, CancelledFromTheProgressCallback) {
   options.cancel = &cancel;
   options.relTol = 1e-8;
   int reports = 0;
-  options.progress = [&](const ShootingProgress&) {
+  options.progress = [&](const BvpProgress&) {
     if (++reports >= 1) cancel = true;
   };
   const BvpSolution solution =
