@@ -1,7 +1,9 @@
 # payload-cli (headless) and payload-studio (GUI). Thin: wiring only.
-add_executable(payload-cli cli_main.cpp cli/CliProject.cpp cli/Commands.cpp cli/SolveCommands.cpp cli/ModelCommand.cpp cli/LimitCommand.cpp cli/SweepCommand.cpp cli/MapCommand.cpp cli/MergeCommand.cpp cli/Shard.cpp cli/LimitViolationsJson.cpp)
+add_executable(payload-cli cli_main.cpp cli/CliProject.cpp cli/Commands.cpp cli/SolveCommands.cpp cli/ModelCommand.cpp cli/LimitCommand.cpp cli/SweepCommand.cpp cli/MapCommand.cpp cli/MergeCommand.cpp cli/Shard.cpp cli/LimitViolationsJson.cpp cli/FlagTable.cpp cli/VerbRunner.cpp)
 find_package(nlohmann_json 3.10 REQUIRED)
-target_link_libraries(payload-cli PRIVATE payload_core nlohmann_json::nlohmann_json payload_warnings)
+# The verbs' flag tables parse by CLI11 (header-only; included by app/cli/FlagTable.cpp alone).
+find_package(CLI11 CONFIG REQUIRED)
+target_link_libraries(payload-cli PRIVATE payload_core nlohmann_json::nlohmann_json CLI11::CLI11 payload_warnings)
 
 if(PAYLOAD_BUILD_GUI)
   # The window as a library so the QtTests drive the same code the executable runs.

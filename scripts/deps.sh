@@ -9,7 +9,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 packages=(
   cmake ninja-build g++ make pkg-config ccache bzip2 ca-certificates
   qt6-base-dev qt6-base-dev-tools qt6-svg-dev libqt6opengl6-dev libgl-dev
-  libeigen3-dev libsundials-dev liburdfdom-dev libtinyxml-dev libassimp-dev nlohmann-json3-dev
+  libeigen3-dev libsundials-dev liburdfdom-dev libtinyxml-dev libassimp-dev nlohmann-json3-dev libcli11-dev
   googletest libgtest-dev libbenchmark-dev liborocos-kdl-dev coinor-libipopt-dev
   xvfb xauth
   clang libclang-rt-14-dev

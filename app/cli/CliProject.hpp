@@ -20,7 +20,7 @@ struct LoadedProject {
 LoadedProject loadProjectForCli(const std::string& path, const std::vector<std::string>& overrides,
                                 bool notes = true);
 
-// A wrong command line: the verb prints the message (none for --help) and exits 2 (0 for --help).
+// A wrong command line or flag value: runVerb (app/cli/VerbRunner.hpp) prints the message, exit 2.
 class UsageError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;

@@ -1,7 +1,9 @@
 #include "app/cli/LimitCommand.hpp"
 
 #include "app/cli/CliProject.hpp"
+#include "app/cli/FlagTable.hpp"
 #include "app/cli/LimitViolationsJson.hpp"
+#include "app/cli/VerbRunner.hpp"
 
 #include "core/direct/DirectLimit.hpp"
 #include "core/direct/LimitReplay.hpp"
@@ -45,74 +47,45 @@ struct LimitArguments {
   double regularisation = 0.1;  // of the tolerance (LimitOptions::torqueRegularisation)
 };
 
-LimitArguments parse(const Arguments& args) {
-  LimitArguments out;
-  for (size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&](const char* flag) -> std::string {
-      if (k + 1 >= args.size()) throw UsageError(std::string(flag) + " needs a value");
-      return args[++k];
-    };
-    if (a == "--set")
-      out.overrides.push_back(value("--set"));
-    else if (a.rfind("--set=", 0) == 0)
-      out.overrides.push_back(a.substr(6));
-    else if (a == "--csv")
-      out.pointsCsv = value("--csv");
-    else if (a == "--trajectory-csv")
-      out.trajectoryCsv = value("--trajectory-csv");
-    else if (a == "--samples")
-      out.samples = wholeNumber("--samples", value("--samples"), 2, 1000000);
-    else if (a == "--json")
-      out.json = true;
-    else if (a == "--no-warm")
-      out.warm = false;
-    else if (a == "--intervals")
-      out.intervals = wholeNumber("--intervals", value("--intervals"), 2, 5000);
-    else if (a == "--ipopt-timing")
-      out.ipoptTiming = true;
-    else if (a == "--no-warm-multipliers")
-      out.warmMultipliers = false;
-    else if (a == "--replay-refinements")
-      out.replayRefinements = wholeNumber("--replay-refinements", value("--replay-refinements"), 0, 10);
-    else if (a == "--regularisation") {
-      const std::string v = value("--regularisation");
-      char* end = nullptr;
-      out.regularisation = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end != '\0' || !(out.regularisation >= 0.0) || out.regularisation > 1.0)
-        throw UsageError("--regularisation needs a number from 0 to 1 (got '" + v + "')");
-    } else if (a == "-h" || a == "--help") {
-      std::printf(
-          "Usage: payload-cli limit PROJECT [--set KEY=VALUE]... [--intervals N] [--no-warm] [--csv FILE]\n"
-          "                         [--trajectory-csv FILE] [--samples N] [--json]\n"
-          "  the arm's true maximum payload for the task by direct transcription (Hermite-Simpson, IPOPT),\n"
-          "  from N uniform intervals (default 20), the intervals whose error estimate exceeds their share\n"
-          "  halved, until mp_limit moves by less than tol = max(e/2, 0.1 %% of mp_limit) between meshes\n"
-          "  and the error estimate is below tol, e = solver.payloadAccuracy (docs/solvers.md)\n"
-          "  --set KEY=VALUE  override a project key (as for solve)\n"
-          "  --no-warm        start from an inverse-dynamics guess, not the indirect solution\n"
-          "  --csv FILE       t, q, qd, U at the collocation points of the finest mesh\n"
-          "  --trajectory-csv FILE  the trajectory at mp_limit in the CSV format of solve --csv (t, q,\n"
-          "                   qd, u, Uplus, Uminus, lambda, x y z) on N uniform samples (--samples, default "
-          "201)\n"
-          "                   and, of every mesh interval, its node, quarter points and midpoint\n"
-          "  --replay-refinements N  at most N meshes refined where the open-loop replay of the torques\n"
-          "                   departs by more than 0.01 rad or rad/s (default 2; 0: none)\n"
-          "  --regularisation F  the effort term subtracted from mp, as a fraction of tol (default 0.1; 0: "
-          "none)\n"
-          "  --no-warm-multipliers  finer meshes start from the primal solution only, not its multipliers\n"
-          "  --ipopt-timing   IPOPT's timing statistics of every mesh on stdout\n"
-          "  --json           one JSON object on stdout\n");
-      throw UsageError("");
-    } else if (!a.empty() && a[0] == '-')
-      throw UsageError("unknown option '" + a + "'");
-    else if (out.project.empty())
-      out.project = a;
-    else
-      throw UsageError("one project file only (got '" + out.project + "' and '" + a + "')");
-  }
-  if (out.project.empty()) throw UsageError("usage: payload-cli limit PROJECT [options] (see --help)");
-  return out;
+constexpr const char* kUsage =
+    "Usage: payload-cli limit PROJECT [--set KEY=VALUE]... [--intervals N] [--no-warm] [--csv FILE]\n"
+    "                         [--trajectory-csv FILE] [--samples N] [--replay-refinements N]\n"
+    "                         [--regularisation F] [--no-warm-multipliers] [--ipopt-timing] [--json]\n"
+    "  the arm's true maximum payload for the task by direct transcription (Hermite-Simpson, IPOPT),\n"
+    "  from N uniform intervals (default 20), the intervals whose error estimate exceeds their share\n"
+    "  halved, until mp_limit moves by less than tol = max(e/2, 0.1 % of mp_limit) between meshes\n"
+    "  and the error estimate is below tol, e = solver.payloadAccuracy (docs/solvers.md)\n";
+
+void declareFlags(FlagTable& table, LimitArguments& a) {
+  table.word(a.project, "project file");
+  table.value("--set", "KEY=VALUE", "override a project key (as for solve)",
+              [&a](const std::string& v) { a.overrides.push_back(v); });
+  table.value("--intervals", "N", "the first mesh's uniform intervals (default 20)",
+              [&a](const std::string& v) { a.intervals = wholeNumber("--intervals", v, 2, 5000); });
+  table.flag("--no-warm", "start from an inverse-dynamics guess, not the indirect solution", a.warm, false);
+  table.text("--csv", "FILE", "t, q, qd, U at the collocation points of the finest mesh", a.pointsCsv);
+  table.text("--trajectory-csv", "FILE",
+             "the trajectory at mp_limit in the CSV format of solve --csv (t, q,\n"
+             "qd, u, Uplus, Uminus, lambda, x y z) on N uniform samples (--samples, default 201)\n"
+             "and, of every mesh interval, its node, quarter points and midpoint",
+             a.trajectoryCsv);
+  table.value("--samples", "N", "the uniform samples of --trajectory-csv (default 201)",
+              [&a](const std::string& v) { a.samples = wholeNumber("--samples", v, 2, 1000000); });
+  table.value("--replay-refinements", "N",
+              "at most N meshes refined where the open-loop replay of the torques\n"
+              "departs by more than 0.01 rad or rad/s (default 2; 0: none)",
+              [&a](const std::string& v) { a.replayRefinements = wholeNumber("--replay-refinements", v, 0, 10); });
+  table.value("--regularisation", "F", "the effort term subtracted from mp, as a fraction of tol (default 0.1; 0: none)",
+              [&a](const std::string& v) {
+                char* end = nullptr;
+                a.regularisation = std::strtod(v.c_str(), &end);
+                if (end == v.c_str() || *end != '\0' || !(a.regularisation >= 0.0) || a.regularisation > 1.0)
+                  throw UsageError("--regularisation needs a number from 0 to 1 (got '" + v + "')");
+              });
+  table.flag("--no-warm-multipliers", "finer meshes start from the primal solution only, not its multipliers",
+             a.warmMultipliers, false);
+  table.flag("--ipopt-timing", "IPOPT's timing statistics of every mesh on stdout", a.ipoptTiming);
+  table.flag("--json", "one JSON object on stdout", a.json);
 }
 
 std::string limitCsv(const direct::LimitResult& r) {
@@ -250,19 +223,12 @@ int body(const LimitArguments& a) {
 
 int runLimitCommand(const Arguments& args) {
   LimitArguments a;
-  try {
-    a = parse(args);
-  } catch (const UsageError& error) {
-    if (error.what()[0] == '\0') return 0;
-    std::fprintf(stderr, "payload-cli limit: %s\n", error.what());
-    return 2;
-  }
-  try {
+  FlagTable table("limit", kUsage, 19);
+  declareFlags(table, a);
+  return runVerb(table, args, [&] {
+    if (a.project.empty()) throw UsageError("usage: payload-cli limit PROJECT [options] (see --help)");
     return body(a);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "payload-cli limit: %s\n", error.what());
-    return 2;
-  }
+  });
 }
 
 }  // namespace payload::cli

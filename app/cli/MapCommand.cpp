@@ -1,7 +1,9 @@
 #include "app/cli/MapCommand.hpp"
 
 #include "app/cli/CliProject.hpp"
+#include "app/cli/FlagTable.hpp"
 #include "app/cli/Shard.hpp"
+#include "app/cli/VerbRunner.hpp"
 #include "core/base/InputLimits.hpp"
 #include "core/direct/DirectLimit.hpp"
 #include "core/io/AtomicFile.hpp"
@@ -36,7 +38,7 @@ constexpr int kMaxCellsPerAxis = 1000;
 struct MapArguments {
   std::string project;
   std::vector<std::string> overrides;
-  int nx = 0, nz = 0;
+  int nx = 0, nz = 0;  // 0: no --grid
   std::optional<std::pair<double, double>> x, z;  // m, planar arms
   std::optional<Eigen::Vector3d> origin;          // m, world
   std::optional<Eigen::Matrix<double, 6, 1>> axes;
@@ -81,111 +83,99 @@ std::pair<double, double> range(const std::string& flag, const std::string& text
   return {v[0], v[1]};
 }
 
-MapArguments parse(const Arguments& args) {
-  MapArguments out;
-  bool haveGrid = false;
-  for (size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&](const char* flag) -> std::string {
-      if (k + 1 >= args.size()) throw UsageError(std::string(flag) + " needs a value");
-      return args[++k];
-    };
-    if (a == "--set")
-      out.overrides.push_back(value("--set"));
-    else if (a.rfind("--set=", 0) == 0)
-      out.overrides.push_back(a.substr(6));
-    else if (a == "--grid") {
-      const std::string g = value("--grid");
-      const size_t cut = g.find('x');
-      if (cut == std::string::npos) throw UsageError("--grid needs NXxNZ (e.g. 40x40), got '" + g + "'");
-      out.nx = wholeNumber("--grid", g.substr(0, cut), 1, kMaxCellsPerAxis);
-      out.nz = wholeNumber("--grid", g.substr(cut + 1), 1, kMaxCellsPerAxis);
-      haveGrid = true;
-    } else if (a == "--x")
-      out.x = range("--x", value("--x"));
-    else if (a == "--z")
-      out.z = range("--z", value("--z"));
-    else if (a == "--origin") {
-      const auto v = numberList("--origin", value("--origin"), ',', 3);
-      out.origin = Eigen::Vector3d(v[0], v[1], v[2]);
-    } else if (a == "--axes") {
-      const auto v = numberList("--axes", value("--axes"), ',', 6);
-      out.axes = Eigen::Matrix<double, 6, 1>(v.data());
-    } else if (a == "--extent") {
-      const std::string e = value("--extent");
-      const size_t comma = e.find(',');
-      if (comma == std::string::npos) throw UsageError("--extent needs a:b,c:d, got '" + e + "'");
-      out.extentU = range("--extent", e.substr(0, comma));
-      out.extentV = range("--extent", e.substr(comma + 1));
-    } else if (a == "--vary") {
-      const std::string v = value("--vary");
-      if (v == "goal")
-        out.vary = MapVary::Goal;
-      else if (v == "start")
-        out.vary = MapVary::Start;
-      else
-        throw UsageError("--vary: '" + v + "' is not goal or start");
-    } else if (a == "--branch") {
-      out.branchText = value("--branch");
-      if (out.branchText == "nearest")
-        out.branch = MapBranch::Nearest;
-      else if (out.branchText == "elbow-up")
-        out.branch = MapBranch::ElbowUp;
-      else if (out.branchText == "elbow-down")
-        out.branch = MapBranch::ElbowDown;
-      else
-        throw UsageError("--branch: '" + out.branchText + "' is not elbow-up, elbow-down or nearest");
-    } else if (a == "--limit")
-      out.limit = true;
-    else if (a == "--intervals")
-      out.intervals = wholeNumber("--intervals", value("--intervals"), 2, 5000);
-    else if (a == "--threads")
-      out.threads = wholeNumber("--threads", value("--threads"), 1, 1024);
-    else if (a == "--csv")
-      out.csv = value("--csv");
-    else if (a == "--resume")
-      out.resume = value("--resume");
-    else if (a == "--json")
-      out.json = true;
-    else if (a == "--shard")
-      out.shard = parseShard(value("--shard"));
-    else if (a == "--no-times")
-      out.noTimes = true;
-    else if (a == "-h" || a == "--help") {
-      std::printf(
-          "Usage: payload-cli map PROJECT [--set KEY=VALUE]... --grid NXxNZ\n"
-          "                       [--x A:B] [--z A:B]                                  (planar arms)\n"
-          "                       --origin x,y,z --axes ux,uy,uz,vx,vy,vz --extent a:b,c:d  (spatial arms)\n"
-          "                       [--vary goal|start] [--branch elbow-up|elbow-down|nearest]\n"
-          "                       [--limit] [--intervals N] [--threads N] [--csv FILE] [--json] [--resume "
-          "FILE]\n"
-          "                       [--shard K/N] [--no-times]\n"
-          "  mp_max (the paper's search) over a plane grid of payload-point positions of the goal (or the\n"
-          "  start), the other endpoint fixed; the configuration of a cell by inverse kinematics, cells out\n"
-          "  of reach marked unreachable. Every cell is solved from its own cold start: the numbers do not\n"
-          "  depend on --threads (default all cores) or on the order the cells run in.\n"
-          "  --csv FILE      the map, written atomically at the end; FILE.partial gets each cell as it ends\n"
-          "  --resume FILE   take the cells of an earlier run's CSV (FILE or FILE.partial), solve the rest\n"
-          "  --limit         also the direct limit mp_limit per cell (slow; see payload-cli limit)\n"
-          "  --shard K/N     only the cells i with i mod N = K, with what payload-cli merge needs\n"
-          "  --no-times      leave the wall times out (time_s empty or null), for byte-wise comparisons\n"
-          "  Ctrl-C stops after the cells in progress; the cells done are kept in --csv for --resume.\n");
-      throw UsageError("");
-    } else if (!a.empty() && a[0] == '-')
-      throw UsageError("unknown option '" + a + "'");
-    else if (out.project.empty())
-      out.project = a;
-    else
-      throw UsageError("one project file only (got '" + out.project + "' and '" + a + "')");
-  }
-  if (out.project.empty() || !haveGrid)
+constexpr const char* kUsage =
+    "Usage: payload-cli map PROJECT [--set KEY=VALUE]... --grid NXxNZ\n"
+    "                       [--x A:B] [--z A:B]                                  (planar arms)\n"
+    "                       --origin x,y,z --axes ux,uy,uz,vx,vy,vz --extent a:b,c:d  (spatial arms)\n"
+    "                       [--vary goal|start] [--branch elbow-up|elbow-down|nearest]\n"
+    "                       [--limit] [--intervals N] [--threads N] [--csv FILE] [--json] [--resume FILE]\n"
+    "                       [--shard K/N] [--no-times]\n"
+    "  mp_max (the paper's search) over a plane grid of payload-point positions of the goal (or the\n"
+    "  start), the other endpoint fixed; the configuration of a cell by inverse kinematics, cells out\n"
+    "  of reach marked unreachable. Every cell is solved from its own cold start: the numbers do not\n"
+    "  depend on --threads (default all cores) or on the order the cells run in.\n";
+
+void declareFlags(FlagTable& table, MapArguments& a) {
+  table.word(a.project, "project file");
+  table.value("--set", "KEY=VALUE", "override a project key (as for solve)",
+              [&a](const std::string& v) { a.overrides.push_back(v); });
+  table.value("--grid", "NXxNZ", "NX by NZ cells (1 to 1000 each), the ends of the ranges included",
+              [&a](const std::string& g) {
+                const size_t cut = g.find('x');
+                if (cut == std::string::npos) throw UsageError("--grid needs NXxNZ (e.g. 40x40), got '" + g + "'");
+                a.nx = wholeNumber("--grid", g.substr(0, cut), 1, kMaxCellsPerAxis);
+                a.nz = wholeNumber("--grid", g.substr(cut + 1), 1, kMaxCellsPerAxis);
+              });
+  table.value("--x", "A:B", "planar arms: m along the first in-plane axis (default: the reach\naround the shoulder)",
+              [&a](const std::string& v) { a.x = range("--x", v); });
+  table.value("--z", "A:B", "planar arms: m along the second in-plane axis (default: the reach\naround the shoulder)",
+              [&a](const std::string& v) { a.z = range("--z", v); });
+  table.value("--origin", "x,y,z", "spatial arms: the plane section's origin (m, world)",
+              [&a](const std::string& text) {
+                const auto v = numberList("--origin", text, ',', 3);
+                a.origin = Eigen::Vector3d(v[0], v[1], v[2]);
+              });
+  table.value("--axes", "ux,uy,uz,vx,vy,vz", "spatial arms: its two directions u and v (not parallel)",
+              [&a](const std::string& text) {
+                const auto v = numberList("--axes", text, ',', 6);
+                a.axes = Eigen::Matrix<double, 6, 1>(v.data());
+              });
+  table.value("--extent", "a:b,c:d", "spatial arms: the grid's ranges along u and along v (m)",
+              [&a](const std::string& e) {
+                const size_t comma = e.find(',');
+                if (comma == std::string::npos) throw UsageError("--extent needs a:b,c:d, got '" + e + "'");
+                a.extentU = range("--extent", e.substr(0, comma));
+                a.extentV = range("--extent", e.substr(comma + 1));
+              });
+  table.value("--vary", "goal|start", "the endpoint the grid moves (default goal), the other fixed",
+              [&a](const std::string& v) {
+                if (v == "goal")
+                  a.vary = MapVary::Goal;
+                else if (v == "start")
+                  a.vary = MapVary::Start;
+                else
+                  throw UsageError("--vary: '" + v + "' is not goal or start");
+              });
+  table.value("--branch", "elbow-up|elbow-down|nearest",
+              "the inverse kinematics' solution: nearest (default) to the\n"
+              "fixed endpoint's configuration; elbow-up, elbow-down: two-link planar arms only",
+              [&a](const std::string& v) {
+                a.branchText = v;
+                if (v == "nearest")
+                  a.branch = MapBranch::Nearest;
+                else if (v == "elbow-up")
+                  a.branch = MapBranch::ElbowUp;
+                else if (v == "elbow-down")
+                  a.branch = MapBranch::ElbowDown;
+                else
+                  throw UsageError("--branch: '" + v + "' is not elbow-up, elbow-down or nearest");
+              });
+  table.text("--csv", "FILE", "the map, written atomically at the end; FILE.partial gets each cell as it ends",
+             a.csv);
+  table.text("--resume", "FILE", "take the cells of an earlier run's CSV (FILE or FILE.partial), solve the rest",
+             a.resume);
+  table.flag("--json", "one JSON object on stdout instead of the CSV", a.json);
+  table.flag("--limit", "also the direct limit mp_limit per cell (slow; see payload-cli limit)", a.limit);
+  table.value("--intervals", "N", "the first mesh of --limit (default 20)",
+              [&a](const std::string& v) { a.intervals = wholeNumber("--intervals", v, 2, 5000); });
+  table.value("--threads", "N", "cells at once (default all cores)",
+              [&a](const std::string& v) { a.threads = wholeNumber("--threads", v, 1, 1024); });
+  table.value("--shard", "K/N", "only the cells i with i mod N = K, with what payload-cli merge needs",
+              [&a](const std::string& v) { a.shard = parseShard(v); });
+  table.flag("--no-times", "leave the wall times out (time_s empty or null), for byte-wise comparisons",
+             a.noTimes);
+  table.note("Ctrl-C stops after the cells in progress; the cells done are kept in --csv for --resume.");
+}
+
+// What the flags must give together: a project, a grid, one kind of plane.
+void checkArguments(const MapArguments& a) {
+  if (a.project.empty() || a.nx == 0)
     throw UsageError("usage: payload-cli map PROJECT --grid NXxNZ ... (see --help)");
-  const bool section = out.origin || out.axes || out.extentU;
-  if (section && !(out.origin && out.axes && out.extentU))
+  const bool section = a.origin || a.axes || a.extentU;
+  if (section && !(a.origin && a.axes && a.extentU))
     throw UsageError("a plane section needs all of --origin, --axes and --extent");
-  if (section && (out.x || out.z))
+  if (section && (a.x || a.z))
     throw UsageError("--x/--z (planar arms) and --origin/--axes/--extent (spatial arms) do not mix");
-  return out;
 }
 
 // Set by SIGINT; the solvers poll it (OcpSolveOptions::cancel, LimitOptions::cancel).
@@ -533,17 +523,12 @@ int body(const MapArguments& a) {
 
 int runMapCommand(const Arguments& args) {
   MapArguments a;
-  try {
-    a = parse(args);
+  FlagTable table("map", kUsage, 18);
+  declareFlags(table, a);
+  return runVerb(table, args, [&] {
+    checkArguments(a);
     return body(a);
-  } catch (const UsageError& error) {
-    if (error.what()[0] == '\0') return 0;
-    std::fprintf(stderr, "payload-cli map: %s\n", error.what());
-    return 2;
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "payload-cli map: %s\n", error.what());
-    return 2;
-  }
+  });
 }
 
 }  // namespace payload::cli

@@ -1,7 +1,9 @@
 #include "app/cli/MergeCommand.hpp"
 
 #include "app/cli/CliProject.hpp"
+#include "app/cli/FlagTable.hpp"
 #include "app/cli/Shard.hpp"
+#include "app/cli/VerbRunner.hpp"
 #include "core/io/AtomicFile.hpp"
 #include "core/base/InputLimits.hpp"
 #include "core/ocp/PayloadMap.hpp"
@@ -314,51 +316,44 @@ int body(const std::string& out, bool asJson, const std::vector<std::string>& pa
   return 0;
 }
 
+constexpr const char* kUsage =
+    "Usage: payload-cli merge OUT.csv PART.csv...\n"
+    "       payload-cli merge --json PART.json...\n"
+    "  Joins the outputs of map or sweep --shard K/N (K = 0..N-1) into the unsharded run's\n"
+    "  output: OUT.csv (written atomically) from their --csv files, or the JSON (stdout) from\n"
+    "  their --json outputs. Refuses (exit 2) parts of different studies, a cell given twice\n"
+    "  and missing shards or cells, naming them.\n";
+
+// OUT.csv and the parts' files, checked before any part is read.
+int mergeFiles(bool asJson, std::vector<std::string> positional) {
+  std::string out;
+  if (!asJson) {
+    if (positional.empty()) throw UsageError("usage: payload-cli merge OUT.csv PART.csv... (see --help)");
+    out = positional.front();
+    positional.erase(positional.begin());
+    std::ifstream existing(out, std::ios::binary);
+    std::string line;
+    while (existing && std::getline(existing, line))
+      if (line.rfind("# shard ", 0) == 0)
+        throw UsageError(out +
+                         " is a shard's output, not overwritten: give the merged file first "
+                         "(payload-cli merge OUT.csv PART.csv...)");
+  }
+  if (positional.empty())
+    throw UsageError(asJson ? "usage: payload-cli merge --json PART.json... (see --help)"
+                            : "no parts to merge after " + out + " (payload-cli merge OUT.csv PART.csv...)");
+  return body(out, asJson, positional);
+}
+
 }  // namespace
 
 int runMergeCommand(const Arguments& args) {
-  try {
-    bool asJson = false;
-    std::vector<std::string> positional;
-    for (const std::string& a : args) {
-      if (a == "--json")
-        asJson = true;
-      else if (a == "-h" || a == "--help") {
-        std::printf(
-            "Usage: payload-cli merge OUT.csv PART.csv...\n"
-            "       payload-cli merge --json PART.json...\n"
-            "  Joins the outputs of map or sweep --shard K/N (K = 0..N-1) into the unsharded run's\n"
-            "  output: OUT.csv (written atomically) from their --csv files, or the JSON (stdout) from\n"
-            "  their --json outputs. Refuses (exit 2) parts of different studies, a cell given twice\n"
-            "  and missing shards or cells, naming them.\n");
-        return 0;
-      } else if (!a.empty() && a[0] == '-')
-        throw UsageError("unknown option '" + a + "'");
-      else
-        positional.push_back(a);
-    }
-    std::string out;
-    if (!asJson) {
-      if (positional.empty()) throw UsageError("usage: payload-cli merge OUT.csv PART.csv... (see --help)");
-      out = positional.front();
-      positional.erase(positional.begin());
-      std::ifstream existing(out, std::ios::binary);
-      std::string line;
-      while (existing && std::getline(existing, line))
-        if (line.rfind("# shard ", 0) == 0)
-          throw UsageError(out +
-                           " is a shard's output, not overwritten: give the merged file first "
-                           "(payload-cli merge OUT.csv PART.csv...)");
-    }
-    if (positional.empty())
-      throw UsageError(asJson
-                           ? "usage: payload-cli merge --json PART.json... (see --help)"
-                           : "no parts to merge after " + out + " (payload-cli merge OUT.csv PART.csv...)");
-    return body(out, asJson, positional);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "payload-cli merge: %s\n", error.what());
-    return 2;
-  }
+  bool asJson = false;
+  std::vector<std::string> files;
+  FlagTable table("merge", kUsage, 15);
+  table.words(files);
+  table.flag("--json", "the parts are --json outputs; the merged JSON goes to stdout", asJson);
+  return runVerb(table, args, [&] { return mergeFiles(asJson, files); });
 }
 
 }  // namespace payload::cli

@@ -1,5 +1,9 @@
 #include "app/cli/ModelCommand.hpp"
 
+#include "app/cli/CliProject.hpp"
+#include "app/cli/FlagTable.hpp"
+#include "app/cli/VerbRunner.hpp"
+
 #include "core/model/MotorData.hpp"
 #include "core/model/UrdfLoader.hpp"
 
@@ -23,10 +27,7 @@ constexpr const char* kUsage =
     "\n"
     "Joints off the chain (gripper fingers, sensor mounts) are locked at 0 (or their nearest\n"
     "limit) and listed; a project sets their positions with model.lockedJoints.\n"
-    "\n"
-    "  --tip LINK   end the chain at LINK (default: the unique leaf link, or with several\n"
-    "               leaves the end of the longest chain, named on stderr)\n"
-    "  --json       print one JSON object instead of text\n";
+    "\n";
 
 const char* typeName(JointType type) {
   switch (type) {
@@ -165,62 +166,22 @@ void printText(const RobotModel& model, const std::vector<Motor>& motors, const 
   }
 }
 
-}  // namespace
-
-int runModelCommand(const Arguments& args) {
-  std::string path;
-  UrdfOptions options;
-  bool json = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg == "-h" || arg == "--help") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    }
-    if (arg == "--json") {
-      json = true;
-    } else if (arg == "--tip") {
-      if (i + 1 >= args.size()) {
-        std::fputs("payload-cli model: --tip needs a link name\n", stderr);
-        return 2;
-      }
-      options.tipLink = args[++i];
-    } else if (!arg.empty() && arg[0] == '-') {
-      std::fprintf(stderr, "payload-cli model: unknown option '%s' (see payload-cli model --help)\n",
-                   arg.c_str());
-      return 2;
-    } else if (path.empty()) {
-      path = arg;
-    } else {
-      std::fprintf(stderr, "payload-cli model: one URDF only (got '%s' and '%s')\n", path.c_str(),
-                   arg.c_str());
-      return 2;
+// Prints the model of `path`; ModelError (bad URDF) is bad input.
+int printModel(const std::string& path, UrdfOptions options, bool json) {
+  if (path.empty()) throw UsageError("no URDF given (see payload-cli model --help)");
+  const std::string text = readUrdfText(path);
+  if (options.tipLink.empty()) {
+    // Several leaves: show the longest chain, and say which others there are.
+    const std::vector<LeafLink> leaves = urdfLeafLinks(text, path);
+    if (leaves.size() > 1) {
+      options.tipLink = leaves.front().name;
+      std::string others;
+      for (size_t k = 1; k < leaves.size(); ++k) others += (k > 1 ? ", " : "") + leaves[k].name;
+      std::fprintf(stderr, "payload-cli model: tip '%s' (the end of the longest chain; other leaves: %s; choose with --tip)\n",
+                   options.tipLink.c_str(), others.c_str());
     }
   }
-  if (path.empty()) {
-    std::fputs("payload-cli model: no URDF given (see payload-cli model --help)\n", stderr);
-    return 2;
-  }
-
-  RobotModel model;
-  try {
-    const std::string text = readUrdfText(path);
-    if (options.tipLink.empty()) {
-      // Several leaves: show the longest chain, and say which others there are.
-      const std::vector<LeafLink> leaves = urdfLeafLinks(text, path);
-      if (leaves.size() > 1) {
-        options.tipLink = leaves.front().name;
-        std::string others;
-        for (size_t k = 1; k < leaves.size(); ++k) others += (k > 1 ? ", " : "") + leaves[k].name;
-        std::fprintf(stderr, "payload-cli model: tip '%s' (the end of the longest chain; other leaves: %s; choose with --tip)\n",
-                     options.tipLink.c_str(), others.c_str());
-      }
-    }
-    model = loadUrdfString(text, options, path);
-  } catch (const ModelError& error) {
-    std::fprintf(stderr, "payload-cli model: %s\n", error.what());
-    return 2;
-  }
+  const RobotModel model = loadUrdfString(text, options, path);
   std::vector<Motor> motors;
   std::string motorError;
   try {
@@ -233,6 +194,24 @@ int runModelCommand(const Arguments& args) {
   else
     printText(model, motors, motorError);
   return 0;
+}
+
+}  // namespace
+
+int runModelCommand(const Arguments& args) {
+  std::string path;
+  UrdfOptions options;
+  bool json = false;
+  FlagTable table("model", kUsage, 15);
+  table.word(path, "URDF");
+  table.unknownOptionSuffix(" (see payload-cli model --help)");
+  table.value(
+      "--tip", "LINK",
+      "end the chain at LINK (default: the unique leaf link, or with several\n"
+      "leaves the end of the longest chain, named on stderr)",
+      [&options](const std::string& v) { options.tipLink = v; }, "a link name");
+  table.flag("--json", "print one JSON object instead of text", json);
+  return runVerb(table, args, [&] { return printModel(path, options, json); });
 }
 
 }  // namespace payload::cli

@@ -1,7 +1,9 @@
 #include "app/cli/SolveCommands.hpp"
 
 #include "app/cli/CliProject.hpp"
+#include "app/cli/FlagTable.hpp"
 #include "app/cli/LimitViolationsJson.hpp"
+#include "app/cli/VerbRunner.hpp"
 
 #include "core/bvp/BvpSolution.hpp"
 #include "core/direct/DirectLimit.hpp"
@@ -44,60 +46,45 @@ struct SolveArguments {
   bool firstGuess = true;   // maxpayload: strides toward the coarse direct limit, and the jump below it
 };
 
-SolveArguments parse(const Arguments& args, const char* verb) {
-  SolveArguments out;
-  for (size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&](const char* flag) -> std::string {
-      if (k + 1 >= args.size()) throw UsageError(std::string(flag) + " needs a value");
-      return args[++k];
-    };
-    if (a == "--set")
-      out.overrides.push_back(value("--set"));
-    else if (a.rfind("--set=", 0) == 0)
-      out.overrides.push_back(a.substr(6));
-    else if (a == "--csv")
-      out.csv = value("--csv");
-    else if (a == "--json")
-      out.json = true;
-    else if (a == "--certify" && std::string(verb) == "maxpayload")
-      out.certify = true;
-    else if (a == "--no-direct-seed")
-      out.directSeed = false;
-    else if (a == "--no-first-guess" && std::string(verb) == "maxpayload")
-      out.firstGuess = false;
-    else if (a == "--samples")
-      out.samples = wholeNumber("--samples", value("--samples"), 2, 1000000);
-    else if (a == "-h" || a == "--help") {
-      std::printf(
-          "Usage: payload-cli %s PROJECT [--set KEY=VALUE]... [--csv FILE] [--samples N] [--json]%s\n"
-          "  --set KEY=VALUE  override a project key by its dotted path, VALUE in JSON\n"
-          "                   (e.g. --set weights.W2=0.05 --set task.q0=[30,-90] --set "
-          "solver.costates=exact)\n"
-          "  --csv FILE       write the trajectory (uniform grid of --samples points, default 201)\n"
-          "  --json           print one JSON object on stdout; progress goes to stderr\n"
-          "  --no-direct-seed no direct-seeded start (direct transcription of the same problem) when the\n"
-          "                   indirect method's own starts fail%s\n",
-          verb,
-          std::string(verb) == "maxpayload" ? " [--certify] [--no-direct-seed] [--no-first-guess]"
-                                            : " [--no-direct-seed]",
-          std::string(verb) == "maxpayload"
-              ? "\n  --certify        also run the direct limit (payload-cli limit) and certify how the search ended"
-                "\n  --no-first-guess exact costates: the paper's steps from mp_min, without the strides toward the\n"
-                "                   direct limit on the seed's mesh or the jump below it (no effect with\n"
-                "                   --no-direct-seed)"
-              : "");
-      throw UsageError("");
-    } else if (!a.empty() && a[0] == '-')
-      throw UsageError("unknown option '" + a + "'");
-    else if (out.project.empty())
-      out.project = a;
-    else
-      throw UsageError("one project file only (got '" + out.project + "' and '" + a + "')");
-  }
-  if (out.project.empty())
-    throw UsageError(std::string("usage: payload-cli ") + verb + " PROJECT [options] (see --help)");
-  return out;
+// The flags of solve, and with `maxpayload` those of maxpayload too.
+void declareFlags(FlagTable& table, SolveArguments& a, bool maxpayload) {
+  table.word(a.project, "project file");
+  table.value("--set", "KEY=VALUE",
+              "override a project key by its dotted path, VALUE in JSON\n"
+              "(e.g. --set weights.W2=0.05 --set task.q0=[30,-90] --set solver.costates=exact)",
+              [&a](const std::string& v) { a.overrides.push_back(v); });
+  table.text("--csv", "FILE", "write the trajectory (uniform grid of --samples points, default 201)", a.csv);
+  table.value("--samples", "N", "the points of --csv's uniform grid (default 201)",
+              [&a](const std::string& v) { a.samples = wholeNumber("--samples", v, 2, 1000000); });
+  table.flag("--json", "print one JSON object on stdout; progress goes to stderr", a.json);
+  table.flag("--no-direct-seed",
+             "no direct-seeded start (direct transcription of the same problem) when the\n"
+             "indirect method's own starts fail",
+             a.directSeed, false);
+  if (!maxpayload) return;
+  table.flag("--certify", "also run the direct limit (payload-cli limit) and certify how the search ended",
+             a.certify);
+  table.flag("--no-first-guess",
+             "exact costates: the paper's steps from mp_min, without the strides toward the\n"
+             "direct limit on the seed's mesh or the jump below it (no effect with\n"
+             "--no-direct-seed)",
+             a.firstGuess, false);
+}
+
+int runSolveVerb(const Arguments& args, const char* verb, int (*body)(const SolveArguments&)) {
+  const bool maxpayload = std::string(verb) == "maxpayload";
+  const std::string usage =
+      std::string("Usage: payload-cli ") + verb +
+      " PROJECT [--set KEY=VALUE]... [--csv FILE] [--samples N] [--json]" +
+      (maxpayload ? " [--certify] [--no-direct-seed] [--no-first-guess]" : " [--no-direct-seed]") + "\n";
+  SolveArguments a;
+  FlagTable table(verb, usage, 19);
+  declareFlags(table, a, maxpayload);
+  return runVerb(table, args, [&] {
+    if (a.project.empty())
+      throw UsageError(std::string("usage: payload-cli ") + verb + " PROJECT [options] (see --help)");
+    return body(a);
+  });
 }
 
 using Loaded = LoadedProject;
@@ -178,23 +165,6 @@ json searchEndJson(const PayloadSearchResult& r, const direct::LimitResult* limi
     j["limit_time_s"] = limit->time_s;
   }
   return j;
-}
-
-int runGuarded(const Arguments& args, const char* verb, int (*body)(const SolveArguments&)) {
-  SolveArguments a;
-  try {
-    a = parse(args, verb);
-  } catch (const UsageError& error) {
-    if (error.what()[0] == '\0') return 0;  // --help
-    std::fprintf(stderr, "payload-cli %s: %s\n", verb, error.what());
-    return 2;
-  }
-  try {
-    return body(a);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "payload-cli %s: %s\n", verb, error.what());
-    return 2;
-  }
 }
 
 int solveBody(const SolveArguments& a) {
@@ -334,7 +304,7 @@ int maxPayloadBody(const SolveArguments& a) {
 
 }  // namespace
 
-int runSolveCommand(const Arguments& args) { return runGuarded(args, "solve", solveBody); }
-int runMaxPayloadCommand(const Arguments& args) { return runGuarded(args, "maxpayload", maxPayloadBody); }
+int runSolveCommand(const Arguments& args) { return runSolveVerb(args, "solve", solveBody); }
+int runMaxPayloadCommand(const Arguments& args) { return runSolveVerb(args, "maxpayload", maxPayloadBody); }
 
 }  // namespace payload::cli

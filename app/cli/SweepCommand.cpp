@@ -1,7 +1,9 @@
 #include "app/cli/SweepCommand.hpp"
 
 #include "app/cli/CliProject.hpp"
+#include "app/cli/FlagTable.hpp"
 #include "app/cli/Shard.hpp"
+#include "app/cli/VerbRunner.hpp"
 
 #include "app/cli/LimitCommand.hpp"
 #include "core/direct/ParameterSweep.hpp"
@@ -60,68 +62,46 @@ std::vector<std::string> splitList(const std::string& text, const char* flag) {
   return out;
 }
 
-SweepArguments parse(const Arguments& args) {
-  SweepArguments out;
-  for (size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&](const char* flag) -> std::string {
-      if (k + 1 >= args.size()) throw UsageError(std::string(flag) + " needs a value");
-      return args[++k];
-    };
-    if (a == "--set")
-      out.overrides.push_back(value("--set"));
-    else if (a.rfind("--set=", 0) == 0)
-      out.overrides.push_back(a.substr(6));
-    else if (a == "--param")
-      out.param = value("--param");
-    else if (a == "--values")
-      out.values = splitList(value("--values"), "--values");
-    else if (a == "--costates") {
-      out.costates = splitList(value("--costates"), "--costates");
-      for (const auto& c : out.costates)
-        if (!parseCostateFormulation(c))
-          throw UsageError("--costates: '" + c + "' is not " + joinNames(kCostateFormulationNames));
-    } else if (a == "--csv")
-      out.csv = value("--csv");
-    else if (a == "--json")
-      out.json = true;
-    else if (a == "--limit")
-      out.limit = true;
-    else if (a == "--threads")
-      out.threads = wholeNumber("--threads", value("--threads"), 1, 1024);
-    else if (a == "--intervals")
-      out.intervals = wholeNumber("--intervals", value("--intervals"), 2, 5000);
-    else if (a == "--shard")
-      out.shard = parseShard(value("--shard"));
-    else if (a == "--no-times")
-      out.noTimes = true;
-    else if (a == "--no-direct-seed")
-      out.directSeed = false;
-    else if (a == "-h" || a == "--help") {
-      std::printf(
-          "Usage: payload-cli sweep PROJECT --param KEY --values V1,V2,... [--costates paper,exact]\n"
-          "                         [--set KEY=VALUE]... [--threads N] [--limit] [--intervals N]\n"
-          "                         [--csv FILE] [--json] [--shard K/N] [--no-times] [--no-direct-seed]\n"
-          "  mp_max (the paper's search) for each VALUE of project key KEY (a --set path, e.g.\n"
-          "  weights.W2, weights.R, task.tf), each formulation; points are independent and run on\n"
-          "  --threads threads (default: all cores), with results identical to --threads 1\n"
-          "  --limit  also the direct limit mp_limit per value (slow; see payload-cli limit)\n"
-          "  points: value by value, each value's formulations in --costates order (index 0, 1, ...)\n"
-          "  --shard K/N  only the points i with i mod N = K, with what payload-cli merge needs\n"
-          "  --no-times   leave the wall times out (time_s empty or null), for byte-wise comparisons\n"
-          "  --no-direct-seed  failed attempts are not retried from the direct-seeded start (as in\n"
-          "               payload-cli maxpayload --no-direct-seed)\n");
-      throw UsageError("");
-    } else if (!a.empty() && a[0] == '-')
-      throw UsageError("unknown option '" + a + "'");
-    else if (out.project.empty())
-      out.project = a;
-    else
-      throw UsageError("one project file only (got '" + out.project + "' and '" + a + "')");
-  }
-  if (out.project.empty() || out.param.empty() || out.values.empty())
-    throw UsageError("usage: payload-cli sweep PROJECT --param KEY --values V1,V2,... (see --help)");
-  return out;
+constexpr const char* kUsage =
+    "Usage: payload-cli sweep PROJECT --param KEY --values V1,V2,... [--costates paper,exact]\n"
+    "                         [--set KEY=VALUE]... [--threads N] [--limit] [--intervals N]\n"
+    "                         [--csv FILE] [--json] [--shard K/N] [--no-times] [--no-direct-seed]\n"
+    "  mp_max (the paper's search) for each VALUE of project key KEY (a --set path, e.g.\n"
+    "  weights.W2, weights.R, task.tf), each formulation; points are independent and run on\n"
+    "  --threads threads (default: all cores), with results identical to --threads 1\n";
+
+void declareFlags(FlagTable& table, SweepArguments& a) {
+  table.word(a.project, "project file");
+  table.text("--param", "KEY", "the project key swept, by its --set path", a.param);
+  table.value("--values", "V1,V2,...",
+              "its values, in JSON, comma-separated ([..] and {..} values kept whole);\n"
+              "every one is checked before any solve",
+              [&a](const std::string& v) { a.values = splitList(v, "--values"); });
+  table.value("--costates", "paper,exact", "the formulations of every value (default: the project's)",
+              [&a](const std::string& v) {
+                a.costates = splitList(v, "--costates");
+                for (const auto& c : a.costates)
+                  if (!parseCostateFormulation(c))
+                    throw UsageError("--costates: '" + c + "' is not " + joinNames(kCostateFormulationNames));
+              });
+  table.value("--set", "KEY=VALUE", "override a project key at every point (as for solve)",
+              [&a](const std::string& v) { a.overrides.push_back(v); });
+  table.value("--threads", "N", "points at once (default: all cores)",
+              [&a](const std::string& v) { a.threads = wholeNumber("--threads", v, 1, 1024); });
+  table.flag("--limit", "also the direct limit mp_limit per value (slow; see payload-cli limit)", a.limit);
+  table.value("--intervals", "N", "the first mesh of --limit (default 20)",
+              [&a](const std::string& v) { a.intervals = wholeNumber("--intervals", v, 2, 5000); });
+  table.text("--csv", "FILE", "write the points' CSV (the text output's rows) to FILE", a.csv);
+  table.flag("--json", "one JSON object on stdout", a.json);
+  table.note("points: value by value, each value's formulations in --costates order (index 0, 1, ...)");
+  table.value("--shard", "K/N", "only the points i with i mod N = K, with what payload-cli merge needs",
+              [&a](const std::string& v) { a.shard = parseShard(v); });
+  table.flag("--no-times", "leave the wall times out (time_s empty or null), for byte-wise comparisons",
+             a.noTimes);
+  table.flag("--no-direct-seed",
+             "failed attempts are not retried from the direct-seeded start (as in\n"
+             "payload-cli maxpayload --no-direct-seed)",
+             a.directSeed, false);
 }
 
 json valueJson(const std::string& text) {
@@ -259,19 +239,13 @@ int body(const SweepArguments& a) {
 
 int runSweepCommand(const Arguments& args) {
   SweepArguments a;
-  try {
-    a = parse(args);
-  } catch (const UsageError& error) {
-    if (error.what()[0] == '\0') return 0;
-    std::fprintf(stderr, "payload-cli sweep: %s\n", error.what());
-    return 2;
-  }
-  try {
+  FlagTable table("sweep", kUsage, 15);
+  declareFlags(table, a);
+  return runVerb(table, args, [&] {
+    if (a.project.empty() || a.param.empty() || a.values.empty())
+      throw UsageError("usage: payload-cli sweep PROJECT --param KEY --values V1,V2,... (see --help)");
     return body(a);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "payload-cli sweep: %s\n", error.what());
-    return 2;
-  }
+  });
 }
 
 }  // namespace payload::cli
