@@ -142,7 +142,8 @@ std::string FlagTable::help() const {
       continue;
     }
     std::string line = "  " + entry.label;
-    line += line.size() < column ? std::string(column - line.size(), ' ') : std::string(2, ' ');
+    // At least two spaces, so a description's first word never reads as the flag's value.
+    line += line.size() + 2 <= column ? std::string(column - line.size(), ' ') : std::string(2, ' ');
     std::istringstream lines(entry.description);
     std::string text;
     bool first = true;

@@ -17,7 +17,8 @@ namespace payload::cli {
 class FlagTable {
  public:
   // `usage`: the help's first lines (synopsis, what the verb does), printed as written;
-  // `column`: where the descriptions of the help's flag lines start.
+  // `column`: where the descriptions of the help's flag lines start (two spaces after a longer
+  // flag).
   FlagTable(std::string verb, std::string usage, int column);
   ~FlagTable();
   FlagTable(const FlagTable&) = delete;

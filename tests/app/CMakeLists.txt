@@ -180,3 +180,54 @@ payload_add_gtest(cli_golden_tests app test_golden_json.cpp)
 target_compile_definitions(cli_golden_tests PRIVATE PAYLOAD_CLI="$<TARGET_FILE:payload-cli>")
 target_link_libraries(cli_golden_tests PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_golden_tests payload-cli)
+
+# Every verb's flags (docs/cli.md), each with its value's name when it takes one, as the verb's
+# flag table (app/cli/FlagTable) states them. Per verb: `VERB --help` exits 0 and lists each flag
+# with its description, and no other; an unknown flag exits 2 naming it; a flag the parser
+# knows without a value is accepted (`VERB FLAG --help` exits 0); a flag with a value, given
+# last, exits 2 naming it.
+set(payload_cli_flags_solve "--set KEY=VALUE" "--csv FILE" "--samples N" "--json" "--no-direct-seed")
+set(payload_cli_flags_maxpayload ${payload_cli_flags_solve} "--certify" "--no-first-guess")
+set(payload_cli_flags_limit "--set KEY=VALUE" "--intervals N" "--no-warm" "--csv FILE" "--trajectory-csv FILE"
+  "--samples N" "--replay-refinements N" "--regularisation F" "--no-warm-multipliers" "--ipopt-timing" "--json")
+set(payload_cli_flags_sweep "--param KEY" "--values V1,V2,..." "--costates paper,exact" "--set KEY=VALUE"
+  "--threads N" "--limit" "--intervals N" "--csv FILE" "--json" "--shard K/N" "--no-times" "--no-direct-seed")
+set(payload_cli_flags_map "--set KEY=VALUE" "--grid NXxNZ" "--x A:B" "--z A:B" "--origin x,y,z"
+  "--axes ux,uy,uz,vx,vy,vz" "--extent a:b,c:d" "--vary goal|start" "--branch elbow-up|elbow-down|nearest"
+  "--csv FILE" "--resume FILE" "--json" "--limit" "--intervals N" "--threads N" "--shard K/N" "--no-times")
+set(payload_cli_flags_merge "--json")
+set(payload_cli_flags_model "--tip LINK" "--json")
+# The word before the flags: the paper's project, the two-link URDF, merge's OUT.csv.
+set(payload_cli_word_model "\"${PROJECT_SOURCE_DIR}/models/twolink/twolink.urdf\"")
+set(payload_cli_word_merge "out.csv")
+foreach(verb solve maxpayload limit sweep map merge model)
+  if(DEFINED payload_cli_word_${verb})
+    set(word "${payload_cli_word_${verb}}")
+  else()
+    set(word "\"$m\"")
+  endif()
+  payload_cli_bad(unknown_flag.${verb} "payload-cli ${verb}: unknown option '--frob'.*exit=2" "${verb} ${word} --frob")
+  list(LENGTH payload_cli_flags_${verb} count)
+  add_test(NAME cli.help.${verb}.flag_count
+    COMMAND sh -c "n=$(\"$<TARGET_FILE:payload-cli>\" ${verb} --help | grep -cE '^  --[a-z-]+( [^ ]+)?  '); echo flag lines=$n")
+  set_tests_properties(cli.help.${verb}.flag_count PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "flag lines=${count}\n")
+  foreach(entry IN LISTS payload_cli_flags_${verb})
+    string(REPLACE " " ";" parts "${entry}")
+    list(GET parts 0 flag)
+    string(REGEX REPLACE "^--" "" id "${flag}")
+    string(REGEX REPLACE "([.|+*?()^$])" "\\\\\\1" entry_re "${entry}")
+    # The flag's help line: two spaces, the flag and its value's name, spaces, a description.
+    add_test(NAME cli.help.${verb}.${id}
+      COMMAND sh -c "\"$<TARGET_FILE:payload-cli>\" ${verb} --help 2>/dev/null; echo exit=$?")
+    set_tests_properties(cli.help.${verb}.${id} PROPERTIES LABELS app
+      PASS_REGULAR_EXPRESSION "^Usage: payload-cli ${verb} .*\n  ${entry_re}  *[^ \n][^\n]*\n.*exit=0\n$")
+    list(LENGTH parts size)
+    if(size GREATER 1)
+      payload_cli_bad(missing_value.${verb}.${id} "payload-cli ${verb}: ${flag} needs a [a-z ]+\nexit=2" "${verb} ${word} ${flag}")
+    else()
+      add_test(NAME cli.flag.${verb}.${id}
+        COMMAND sh -c "\"$<TARGET_FILE:payload-cli>\" ${verb} ${flag} --help >/dev/null 2>&1; echo exit=$?")
+      set_tests_properties(cli.flag.${verb}.${id} PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "^exit=0\n$")
+    endif()
+  endforeach()
+endforeach()
