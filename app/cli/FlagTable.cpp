@@ -38,13 +38,16 @@ struct FlagTable::Impl {
   std::function<void(const std::string&)> word;
   std::string unknownSuffix;
 
-  Impl(std::string v, std::string u, int c) : verb(std::move(v)), usage(std::move(u)), column(c), app("", verb) {
+  Impl(std::string v, std::string u, int c)
+      : verb(std::move(v)), usage(std::move(u)), column(c), app("", verb) {
     app.set_help_flag();  // -h/--help below, read where it stands
     app.allow_extras();   // words and unknown options: remaining(), in order
-    app.add_flag_callback("-h,--help", [this] {
-         takeRemaining();  // what stands before --help counts first
-         throw HelpRequested{};
-       })->trigger_on_parse();
+    app.add_flag_callback("-h,--help",
+                          [this] {
+                            takeRemaining();  // what stands before --help counts first
+                            throw HelpRequested{};
+                          })
+        ->trigger_on_parse();
   }
 
   // The words read so far that are not flags, and the unknown options, in the order given.

@@ -71,11 +71,13 @@ void declareFlags(FlagTable& table, LimitArguments& a) {
              a.trajectoryCsv);
   table.value("--samples", "N", "the uniform samples of --trajectory-csv (default 201)",
               [&a](const std::string& v) { a.samples = wholeNumber("--samples", v, 2, 1000000); });
-  table.value("--replay-refinements", "N",
-              "at most N meshes refined where the open-loop replay of the torques\n"
-              "departs by more than 0.01 rad or rad/s (default 2; 0: none)",
-              [&a](const std::string& v) { a.replayRefinements = wholeNumber("--replay-refinements", v, 0, 10); });
-  table.value("--regularisation", "F", "the effort term subtracted from mp, as a fraction of tol (default 0.1; 0: none)",
+  table.value(
+      "--replay-refinements", "N",
+      "at most N meshes refined where the open-loop replay of the torques\n"
+      "departs by more than 0.01 rad or rad/s (default 2; 0: none)",
+      [&a](const std::string& v) { a.replayRefinements = wholeNumber("--replay-refinements", v, 0, 10); });
+  table.value("--regularisation", "F",
+              "the effort term subtracted from mp, as a fraction of tol (default 0.1; 0: none)",
               [&a](const std::string& v) {
                 char* end = nullptr;
                 a.regularisation = std::strtod(v.c_str(), &end);

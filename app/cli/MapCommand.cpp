@@ -102,13 +102,18 @@ void declareFlags(FlagTable& table, MapArguments& a) {
   table.value("--grid", "NXxNZ", "NX by NZ cells (1 to 1000 each), the ends of the ranges included",
               [&a](const std::string& g) {
                 const size_t cut = g.find('x');
-                if (cut == std::string::npos) throw UsageError("--grid needs NXxNZ (e.g. 40x40), got '" + g + "'");
+                if (cut == std::string::npos)
+                  throw UsageError("--grid needs NXxNZ (e.g. 40x40), got '" + g + "'");
                 a.nx = wholeNumber("--grid", g.substr(0, cut), 1, kMaxCellsPerAxis);
                 a.nz = wholeNumber("--grid", g.substr(cut + 1), 1, kMaxCellsPerAxis);
               });
-  table.value("--x", "A:B", "planar arms: m along the first in-plane axis (default: the reach\naround the shoulder)",
+  table.value("--x", "A:B",
+              "planar arms: m along the first in-plane axis (default: the reach\n"
+              "around the shoulder)",
               [&a](const std::string& v) { a.x = range("--x", v); });
-  table.value("--z", "A:B", "planar arms: m along the second in-plane axis (default: the reach\naround the shoulder)",
+  table.value("--z", "A:B",
+              "planar arms: m along the second in-plane axis (default: the reach\n"
+              "around the shoulder)",
               [&a](const std::string& v) { a.z = range("--z", v); });
   table.value("--origin", "x,y,z", "spatial arms: the plane section's origin (m, world)",
               [&a](const std::string& text) {
@@ -150,10 +155,10 @@ void declareFlags(FlagTable& table, MapArguments& a) {
                 else
                   throw UsageError("--branch: '" + v + "' is not elbow-up, elbow-down or nearest");
               });
-  table.text("--csv", "FILE", "the map, written atomically at the end; FILE.partial gets each cell as it ends",
-             a.csv);
-  table.text("--resume", "FILE", "take the cells of an earlier run's CSV (FILE or FILE.partial), solve the rest",
-             a.resume);
+  table.text("--csv", "FILE",
+             "the map, written atomically at the end; FILE.partial gets each cell as it ends", a.csv);
+  table.text("--resume", "FILE",
+             "take the cells of an earlier run's CSV (FILE or FILE.partial), solve the rest", a.resume);
   table.flag("--json", "one JSON object on stdout instead of the CSV", a.json);
   table.flag("--limit", "also the direct limit mp_limit per cell (slow; see payload-cli limit)", a.limit);
   table.value("--intervals", "N", "the first mesh of --limit (default 20)",
