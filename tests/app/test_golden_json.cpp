@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -75,7 +76,8 @@ std::string quoted(const std::string& s) {
 // Runs payload-cli in the source folder; stdout into `out`, stderr into `err`, the exit code
 // returned.
 int runCli(const std::vector<std::string>& args, std::string& out, std::string& err) {
-  const std::string errFile = ::testing::TempDir() + "golden_stderr.txt";
+  // One file per process: ctest runs the cases side by side, each in its own process.
+  const std::string errFile = ::testing::TempDir() + "golden_stderr_" + std::to_string(getpid()) + ".txt";
   std::string command = "cd " + quoted(PAYLOAD_SOURCE_DIR) + " && " + quoted(PAYLOAD_CLI);
   for (const auto& a : args) {
     command.push_back(' ');
@@ -90,6 +92,7 @@ int runCli(const std::vector<std::string>& args, std::string& out, std::string& 
   const int status = pclose(pipe);
   std::ifstream errStream(errFile);
   err.assign(std::istreambuf_iterator<char>(errStream), std::istreambuf_iterator<char>());
+  std::remove(errFile.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
