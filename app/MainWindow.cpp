@@ -524,12 +524,12 @@ void MainWindow::onSolved(quint64, ResultPtr result, TrajectoryPtr trajectory) {
     shownTrajectory_ = trajectory;
     stale_ = false;
     ++solutionsShown_;
-    const bool accurate = r.terminalError <= project_.solver.epsilon;
+    const bool accurate = r.terminalError <= project_.solver.search.epsilon;
     solveStatus_->setText(
         tr("Converged, mp = %1 kg · %2%3")
             .arg(r.problem.mp, 0, 'f', 3)
             .arg(stats)
-            .arg(accurate ? QString() : tr(" · error above ε = %1").arg(project_.solver.epsilon)));
+            .arg(accurate ? QString() : tr(" · error above ε = %1").arg(project_.solver.search.epsilon)));
     solveStatus_->setStyleSheet(accurate ? QString() : QStringLiteral("color: #a06000;"));
     solveStatus_->setToolTip(tr("Converged (mp = %1 kg): %2").arg(r.problem.mp, 0, 'f', 3).arg(longStats));
     refreshPlots();

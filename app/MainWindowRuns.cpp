@@ -28,11 +28,11 @@ namespace {
 
 PayloadSearchOptions searchOptions(const Project& p) {
   PayloadSearchOptions o;
-  o.mpMin = p.solver.mpMin;
-  o.step = p.solver.step;
-  o.accuracy = p.solver.payloadAccuracy;
-  o.epsilon = p.solver.epsilon;
-  o.timeCap = p.solver.searchTimeCap;
+  o.mpMin = p.solver.search.mpMin;
+  o.step = p.solver.search.step;
+  o.accuracy = p.solver.search.accuracy;
+  o.epsilon = p.solver.search.epsilon;
+  o.timeCap = p.solver.search.timeCap;
   o.solve = solveOptionsFrom(p.solver);
   return o;
 }
@@ -113,7 +113,7 @@ void MainWindow::requestTruth() {
   direct::LimitOptions limit;
   limit.intervals = 40;
   limit.maxIntervals = 160;
-  limit.timeCap = std::min(120.0, project_.solver.searchTimeCap);
+  limit.timeCap = std::min(120.0, project_.solver.search.timeCap);
   controller_->requestTruth(*problem, searchOptions(project_), limit);
 }
 
@@ -171,8 +171,8 @@ void MainWindow::findMaxPayload() {
   }
   liveTimer_.stop();
   clearSearchOverlays();  // a new search replaces the last one's overlays
-  searchStep_ = project_.solver.step;
-  searchAccuracy_ = project_.solver.payloadAccuracy;
+  searchStep_ = project_.solver.search.step;
+  searchAccuracy_ = project_.solver.search.accuracy;
   searchProgress_->setValue(0);
   searchProgress_->show();
   cancelButton_->show();
@@ -203,8 +203,8 @@ void MainWindow::onSearchAccepted(quint64, SearchKind kind, ResultPtr result, Tr
 void MainWindow::onSearchTried(quint64, SearchKind kind, double mp, bool accepted) {
   if (kind != SearchKind::Explicit) return;
   if (!accepted) searchStep_ /= 2.0;  // the search halves its step on a failure
-  const double done = std::log2(project_.solver.step / searchStep_) /
-                      std::max(std::log2(project_.solver.step / searchAccuracy_), 1e-9);
+  const double done = std::log2(project_.solver.search.step / searchStep_) /
+                      std::max(std::log2(project_.solver.search.step / searchAccuracy_), 1e-9);
   searchProgress_->setValue(std::clamp(static_cast<int>(1000 * done), 0, 1000));
   statusBar()->showMessage(
       tr("tried mp = %1 kg: %2").arg(mp, 0, 'f', 3).arg(accepted ? tr("accepted") : tr("failed")), 3000);

@@ -82,7 +82,7 @@ void MainWindow::computeDirectLimit() {
     return;
   }
   // Warm start from the solution on screen when it is this task's (payload, states, torques).
-  if (!limitRunner_->start(*problem, stale_ ? nullptr : shown_, project_.solver.searchTimeCap)) return;
+  if (!limitRunner_->start(*problem, stale_ ? nullptr : shown_, project_.solver.search.timeCap)) return;
   limitFor_ = session_.model;      // a result for another arm (a project opened since) is dropped
   limitProgress_->setRange(0, 0);  // busy until the first iteration is reported
   limitProgress_->setFormat(tr("limit: starting…"));

@@ -285,7 +285,7 @@ void ParameterPanel::setProject(const Project& project, const RobotModel& model)
   method_ = new QComboBox;
   method_->addItem(tr("collocation"), nameOf(SolverMethod::Collocation));
   method_->addItem(tr("multiple shooting (CVODES)"), nameOf(SolverMethod::Shooting));
-  method_->setCurrentIndex(method_->findData(nameOf(project.solver.method)));
+  method_->setCurrentIndex(method_->findData(nameOf(project.solver.solve.method)));
   method_->setToolTip(
       tr("The BVP method: collocation (fast, the default) or multiple shooting "
          "(slower, more accurate at the same tolerance; a cross-check)"));
@@ -351,7 +351,7 @@ Project ParameterPanel::apply(Project p) const {
   if (jointVelocity_) p.constraints.jointVelocity = jointVelocity_->isChecked();
   if (torque_) p.constraints.torque = torque_->isChecked();
   if (method_)
-    p.solver.method =
+    p.solver.solve.method =
         parseSolverMethod(method_->currentData().toString().toStdString()).value_or(SolverMethod::Collocation);
   return p;
 }

@@ -99,7 +99,7 @@ bool PayloadMapRunner::start(const MapSpec& spec, QString* error) {
         if (spec.limit) {
           run.afterSearch = [&](const MapCell& cell, const OptimalControlProblem& p, const PayloadSearchResult& r) {
             direct::LimitOptions lo;  // as payload-cli map --limit: 20 intervals first
-            lo.timeCap = spec.project.solver.searchTimeCap;
+            lo.timeCap = spec.project.solver.search.timeCap;
             lo.cancel = cancel.get();
             direct::LimitResult limit;
             if (const auto final = r.final()) {

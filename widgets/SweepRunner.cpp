@@ -121,7 +121,7 @@ bool SweepRunner::start(const SweepSpec& spec, QString* error) {
         job.problem = problemFromProject(p, spec.model);
         job.search = payloadSearchOptionsFrom(p.solver);
         job.limit = spec.limit && f == 0 && (perValue || v == 0);
-        job.limitOptions.timeCap = p.solver.searchTimeCap;
+        job.limitOptions.timeCap = p.solver.search.timeCap;
         if (job.limit) {
           const int index = static_cast<int>(jobs->size());
           job.limitOptions.progress =

@@ -113,8 +113,8 @@ int body(const LimitArguments& a) {
   const LoadedProject l = loadProjectForCli(a.project, a.overrides);
   direct::LimitOptions options;
   options.intervals = a.intervals;
-  options.refineTol = 0.5 * l.project.solver.payloadAccuracy;  // kg: half of e
-  options.timeCap = l.project.solver.searchTimeCap;
+  options.refineTol = 0.5 * l.project.solver.search.accuracy;  // kg: half of e
+  options.timeCap = l.project.solver.search.timeCap;
   options.replayRefinements = a.replayRefinements;
   options.torqueRegularisation = a.regularisation;
   options.timingStatistics = a.ipoptTiming;

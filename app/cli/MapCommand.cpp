@@ -438,7 +438,7 @@ int body(const MapArguments& a) {
     run.afterSearch = [&](const MapCell& cell, const OptimalControlProblem& p, const PayloadSearchResult& r) {
       direct::LimitOptions lo;
       lo.intervals = a.intervals;
-      lo.timeCap = loaded.project.solver.searchTimeCap;
+      lo.timeCap = loaded.project.solver.search.timeCap;
       lo.cancel = &gInterrupted;
       const auto final = r.final();
       direct::LimitResult limit;

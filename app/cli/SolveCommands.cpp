@@ -191,7 +191,7 @@ int solveBody(const SolveArguments& a) {
   const OcpResult r = solveOcp(l.problem, options);
   std::fprintf(stderr, "%s%s: %s\n", lastStage.empty() ? "" : "\n", bvp::statusName(r.bvp.status),
                r.bvp.message.c_str());
-  const bool ok = r.converged() && r.terminalError <= l.project.solver.epsilon;
+  const bool ok = r.converged() && r.terminalError <= l.project.solver.search.epsilon;
   if (r.converged()) writeCsv(a, r);
   const sim::ReplayResult replay = r.converged() ? sim::replayOpenLoop(r) : sim::ReplayResult{};
   if (a.json) {
@@ -201,7 +201,7 @@ int solveBody(const SolveArguments& a) {
               {"costates", std::string(toString(l.project.solver.costates))},
               {"time_s", r.time_s}};
     j.update(statsJson(r));
-    j["method"] = methodName(l.project.solver.method);
+    j["method"] = methodName(l.project.solver.solve.method);
     j["dynamics_kernel"] = dynamicsKernelName(*l.problem.model);
     if (r.converged()) {
       const Eigen::VectorXd fraction = saturationFractions(r);
@@ -253,10 +253,10 @@ int maxPayloadBody(const SolveArguments& a) {
     lo.intervals = 40;
     lo.maxIntervals = 160;
     lo.refineTol = std::max(1e-3, 1e-3 * result.mpMax);
-    lo.timeCap = std::min(120.0, s.searchTimeCap);
+    lo.timeCap = std::min(120.0, s.search.timeCap);
     const direct::WarmStart warm = direct::warmStartFrom(*result.final());
     limit = direct::findPayloadLimit(l.problem, lo, &warm);
-    direct::certifySearchEnd(result, limit, s.payloadAccuracy);
+    direct::certifySearchEnd(result, limit, s.search.accuracy);
   }
   if (!result.searchEnd.empty())
     std::fprintf(stderr, "search end: %s: %s\n", result.searchEnd.c_str(), result.searchEndEvidence.c_str());
@@ -273,7 +273,7 @@ int maxPayloadBody(const SolveArguments& a) {
               {"failed_solves", result.failedSolves},
               {"newton_iterations", result.newtonIterations},
               {"time_s", result.time_s}};
-    j["method"] = methodName(s.method);
+    j["method"] = methodName(s.solve.method);
     j["dynamics_kernel"] = dynamicsKernelName(*l.problem.model);
     j.update(searchEndJson(result, a.certify && result.found ? &limit : nullptr));
     if (final) {

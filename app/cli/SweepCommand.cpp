@@ -132,7 +132,7 @@ int body(const SweepArguments& a) {
       job.directSeed = a.directSeed;
       job.limit = a.limit && f == 0;  // the limit does not depend on the formulation
       job.limitOptions.intervals = a.intervals;
-      job.limitOptions.timeCap = l.project.solver.searchTimeCap;
+      job.limitOptions.timeCap = l.project.solver.search.timeCap;
       jobs.push_back(job);
       jobValue.push_back(v);
       jobCostates.push_back(std::string(toString(l.project.solver.costates)));

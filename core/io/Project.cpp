@@ -18,6 +18,28 @@ namespace {
 
 using nlohmann::json;
 
+// The solver.* keys of `s`; solverToJson(SolverSettings{}) are their defaults.
+json solverToJson(const SolverSettings& s) {
+  return {{"method", std::string(toString(s.solve.method))},
+          {"costates", std::string(toString(s.costates))},
+          {"tol", s.solve.tol},
+          {"absTol", s.solve.absTol},
+          {"epsilon", s.search.epsilon},
+          {"payloadAccuracy", s.search.accuracy},
+          {"mp_min", s.search.mpMin},
+          {"step", s.search.step},
+          {"nodeCap", s.solve.nodeCap},
+          {"initialNodes", s.solve.initialNodes},
+          {"maxNewtonIterations", s.solve.maxNewtonIterations},
+          {"timeCap", s.solve.timeCap},
+          {"searchTimeCap", s.search.timeCap},
+          {"continuation", s.solve.continuation},
+          {"searchFailFast", s.search.failFast},
+          {"threads", s.solve.threads},
+          {"dynamics", s.dynamics == DynamicsKernel::Spatial ? "spatial" : "auto"},
+          {"shootingSegments", s.solve.shootingSegments}};
+}
+
 // Every key a project may hold, with its default. "motors" holds one object per joint
 // name (keys of motorDefaults()).
 const json& defaults() {
@@ -41,25 +63,7 @@ const json& defaults() {
         {"tf", 1.0}}},
       {"weights", {{"W1", 0.0}, {"W2", 0.0}, {"R", 1e-5}, {"Wp", 1.0}, {"Wv", 1.0}}},
       {"payload", {{"mp", 0.0}}},
-      {"solver",
-       {{"method", std::string(toString(SolverSettings{}.method))},
-        {"costates", std::string(toString(SolverSettings{}.costates))},
-        {"tol", 1e-3},
-        {"absTol", 1e-6},
-        {"epsilon", 1e-3},
-        {"payloadAccuracy", 0.01},
-        {"mp_min", 0.0},
-        {"step", 0.5},
-        {"nodeCap", 2000},
-        {"initialNodes", 41},
-        {"maxNewtonIterations", 150},
-        {"timeCap", 60.0},
-        {"searchTimeCap", 600.0},
-        {"continuation", true},
-        {"searchFailFast", true},
-        {"threads", 1},
-        {"dynamics", "auto"},
-        {"shootingSegments", 20}}},
+      {"solver", solverToJson(SolverSettings{})},
   };
   return document;
 }
@@ -320,31 +324,33 @@ Project fromDocument(const json& d, const std::string& baseDirectory, const std:
 
   const json& s = d["solver"];
   SolverSettings& solver = p.solver;
-  solver.method = named(s["method"], "solver.method", source, kSolverMethodNames);
+  OcpSolveSettings& solve = p.solver.solve;
+  PayloadSearchSettings& search = p.solver.search;
+  solve.method = named(s["method"], "solver.method", source, kSolverMethodNames);
   solver.dynamics =
       oneOf(s["dynamics"], "solver.dynamics", source, "auto", DynamicsKernel::Auto, "spatial", DynamicsKernel::Spatial);
   solver.costates = named(s["costates"], "solver.costates", source, kCostateFormulationNames);
-  solver.tol = positive(s["tol"], "solver.tol", source);
-  solver.absTol = positive(s["absTol"], "solver.absTol", source);
-  solver.epsilon = positive(s["epsilon"], "solver.epsilon", source);
-  solver.payloadAccuracy = positive(s["payloadAccuracy"], "solver.payloadAccuracy", source);
-  solver.mpMin = number(s["mp_min"], "solver.mp_min", source);
-  if (solver.mpMin < 0.0) fail(source, "solver.mp_min", "must not be negative (kg)");
-  solver.step = positive(s["step"], "solver.step", source);
-  solver.nodeCap = integer(s["nodeCap"], "solver.nodeCap", source, 4);
-  solver.initialNodes = integer(s["initialNodes"], "solver.initialNodes", source, 3);
-  if (solver.initialNodes > solver.nodeCap)
+  solve.tol = positive(s["tol"], "solver.tol", source);
+  solve.absTol = positive(s["absTol"], "solver.absTol", source);
+  search.epsilon = positive(s["epsilon"], "solver.epsilon", source);
+  search.accuracy = positive(s["payloadAccuracy"], "solver.payloadAccuracy", source);
+  search.mpMin = number(s["mp_min"], "solver.mp_min", source);
+  if (search.mpMin < 0.0) fail(source, "solver.mp_min", "must not be negative (kg)");
+  search.step = positive(s["step"], "solver.step", source);
+  solve.nodeCap = integer(s["nodeCap"], "solver.nodeCap", source, 4);
+  solve.initialNodes = integer(s["initialNodes"], "solver.initialNodes", source, 3);
+  if (solve.initialNodes > solve.nodeCap)
     fail(source, "solver.initialNodes", "must not exceed solver.nodeCap");
-  solver.maxNewtonIterations = integer(s["maxNewtonIterations"], "solver.maxNewtonIterations", source, 1);
-  solver.timeCap = positive(s["timeCap"], "solver.timeCap", source);
-  solver.searchTimeCap = positive(s["searchTimeCap"], "solver.searchTimeCap", source);
+  solve.maxNewtonIterations = integer(s["maxNewtonIterations"], "solver.maxNewtonIterations", source, 1);
+  solve.timeCap = positive(s["timeCap"], "solver.timeCap", source);
+  search.timeCap = positive(s["searchTimeCap"], "solver.searchTimeCap", source);
   if (!s["continuation"].is_boolean()) fail(source, "solver.continuation", "must be true or false");
-  solver.continuation = s["continuation"].get<bool>();
+  solve.continuation = s["continuation"].get<bool>();
   if (!s["searchFailFast"].is_boolean()) fail(source, "solver.searchFailFast", "must be true or false");
-  solver.searchFailFast = s["searchFailFast"].get<bool>();
-  solver.shootingSegments = integer(s["shootingSegments"], "solver.shootingSegments", source, 1);
-  solver.threads = integer(s["threads"], "solver.threads", source, 1);
-  if (solver.threads > kMaxSolverThreads)
+  search.failFast = s["searchFailFast"].get<bool>();
+  solve.shootingSegments = integer(s["shootingSegments"], "solver.shootingSegments", source, 1);
+  solve.threads = integer(s["threads"], "solver.threads", source, 1);
+  if (solve.threads > kMaxSolverThreads)
     fail(source, "solver.threads", "must not exceed " + std::to_string(kMaxSolverThreads));
   return p;
 }
@@ -451,25 +457,7 @@ std::string projectToJson(const Project& p) {
                   {"Wp", weightToJson(p.weights.Wp)},
                   {"Wv", weightToJson(p.weights.Wv)}};
   d["payload"]["mp"] = p.mp;
-  const SolverSettings& s = p.solver;
-  d["solver"] = {{"method", std::string(toString(s.method))},
-                 {"costates", std::string(toString(s.costates))},
-                 {"tol", s.tol},
-                 {"absTol", s.absTol},
-                 {"epsilon", s.epsilon},
-                 {"payloadAccuracy", s.payloadAccuracy},
-                 {"mp_min", s.mpMin},
-                 {"step", s.step},
-                 {"nodeCap", s.nodeCap},
-                 {"initialNodes", s.initialNodes},
-                 {"maxNewtonIterations", s.maxNewtonIterations},
-                 {"timeCap", s.timeCap},
-                 {"searchTimeCap", s.searchTimeCap},
-                 {"continuation", s.continuation},
-                 {"searchFailFast", s.searchFailFast},
-                 {"threads", s.threads},
-                 {"dynamics", s.dynamics == DynamicsKernel::Spatial ? "spatial" : "auto"},
-                 {"shootingSegments", s.shootingSegments}};
+  d["solver"] = solverToJson(p.solver);
   return d.dump(2) + "\n";
 }
 

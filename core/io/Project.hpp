@@ -8,6 +8,7 @@
 #include "core/model/DynamicsKernel.hpp"
 #include "core/model/JointConstraints.hpp"
 #include "core/ocp/Formulation.hpp"
+#include "core/ocp/SolveSettings.hpp"
 
 #include <Eigen/Core>
 
@@ -51,24 +52,10 @@ struct WeightSettings {
 };
 
 struct SolverSettings {
-  SolverMethod method = SolverMethod::Collocation;
-  CostateFormulation costates = CostateFormulation::Paper;
-  double tol = 1e-3;              // BVP residual tolerance, relative
-  double absTol = 1e-6;           // BVP residual threshold, absolute
-  double epsilon = 1e-3;          // ε, terminal-error accuracy of Eq. 26
-  double payloadAccuracy = 0.01;  // e, kg: the search stops when its step is below this
-  double mpMin = 0.0;             // kg, where the payload search starts
-  double step = 0.5;              // kg, the search's first payload step
-  int nodeCap = 2000;             // collocation nodes
-  int initialNodes = 41;          // cold-start mesh
-  int maxNewtonIterations = 150;  // per solve
-  double timeCap = 60.0;          // s, per solve
-  double searchTimeCap = 600.0;   // s, for a whole payload search
-  bool searchFailFast = true;     // a failed warm attempt of the search stops after one mesh
-  int threads = 1;                // threads evaluating f in a collocation solve (same numbers)
-  DynamicsKernel dynamics = DynamicsKernel::Auto;  // solver.dynamics: "auto" or "spatial"
-  bool continuation = true;       // loosened-limits continuation when a cold solve fails
-  int shootingSegments = 20;      // multiple shooting (when available)
+  CostateFormulation costates = CostateFormulation::Paper;  // solver.costates
+  DynamicsKernel dynamics = DynamicsKernel::Auto;           // solver.dynamics: "auto" or "spatial"
+  OcpSolveSettings solve;         // one solve: solver.method, tol, absTol, nodeCap, … threads
+  PayloadSearchSettings search;   // the search: solver.mp_min, step, payloadAccuracy, epsilon, …
 };
 
 struct Project {

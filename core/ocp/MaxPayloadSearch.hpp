@@ -45,15 +45,8 @@
 
 namespace payload {
 
-struct PayloadSearchOptions {
-  double mpMin = 0.0;      // kg
-  double step = 0.5;       // kg, first step
-  double accuracy = 0.01;  // e, kg
-  double epsilon = 1e-3;   // ε of Eq. 26
-  double timeCap = 600.0;  // s, whole search
-  // A warm attempt gets one mesh (solver.searchFailFast); when the search then ends
-  // "unresolved", it is walked again from mp_max with two meshes per attempt.
-  bool failFast = true;
+// The settings of core/ocp/SolveSettings.hpp and what only the caller supplies.
+struct PayloadSearchOptions : PayloadSearchSettings {
   int maxSolves = 500;
   OcpSolveOptions solve;  // per payload (its cancel flag and progress are used too)
   // The guess: the direct limit (kg) of `problem` on a coarse mesh, `first` the solution at

@@ -12,6 +12,7 @@
 // The first that converges is returned; when all fail, the last attempt's result.
 
 #include "core/ocp/OcpResult.hpp"
+#include "core/ocp/SolveSettings.hpp"
 
 #include <atomic>
 #include <functional>
@@ -50,23 +51,14 @@ struct Seed {
 using SeedProvider = std::function<Seed(const OptimalControlProblem& problem, const OcpResult* near,
                                         double timeCap_s, const std::atomic<bool>* cancel)>;
 
-struct OcpSolveOptions {
-  SolverMethod method = SolverMethod::Collocation;  // the BVP solver of every attempt
-  int shootingSegments = 20;                        // M, for SolverMethod::Shooting
-  double tol = 1e-3;
-  double absTol = 1e-6;
-  int nodeCap = 2000;
-  int initialNodes = 41;
-  int maxNewtonIterations = 150;  // per BVP solve
-  double timeCap = 60.0;          // s, per call of solveOcp (all attempts)
-  bool continuation = true;       // try the loosened-limits path when the cold start fails
+// The settings of core/ocp/SolveSettings.hpp and what only the caller supplies.
+struct OcpSolveOptions : OcpSolveSettings {
   bool coldAfterWarm = true;      // try a cold start when a warm one fails
   int maxFailedMeshes = 2;        // collocation: meshes in a row on which Newton may fail
   // collocation: merge quiet intervals on every mesh, not only the first
   // bvp::CollocationOptions::mergeMeshes (the search's fail-fast attempts)
   bool mergeEveryMesh = false;
   int maxContinuationSteps = 200;
-  int threads = 1;  // collocation: threads evaluating f (bvp::CollocationOptions::threads)
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const OcpProgress&)> progress;
   SeedProvider seed;  // the last attempt of solveOcp when set (stage "direct")

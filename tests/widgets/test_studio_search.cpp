@@ -118,8 +118,8 @@ class StudioSearchTest : public QObject {
     // accepted payload arrives: search in 5 g steps instead (over a thousand solves, about a
     // second), so that the cancel lands mid-search.
     app::ProjectSession slow = app::loadEmbeddedDefault();
-    slow.project.solver.step = 0.005;             // kg
-    slow.project.solver.payloadAccuracy = 0.001;  // kg
+    slow.project.solver.search.step = 0.005;             // kg
+    slow.project.solver.search.accuracy = 0.001;  // kg
     window.adoptSession(std::move(slow));
     QVERIFY(test::waitForSolution(window));
     QSignalSpy accepted(window.controller(), &widgets::SolverController::searchAccepted);

@@ -87,8 +87,8 @@ TEST(FuzzRegression, SetOfAWholeGroupMergesIntoIt) {
   EXPECT_EQ(p.task.q0Degrees, (std::vector<double>{60, -120}));  // kept from the file
   EXPECT_EQ(p.task.qfDegrees, (std::vector<double>{120, -60}));
   const payload::Project s = payload::loadProjectString(kProject, "", {R"(solver={"tol":1e-4})"}, "p.json");
-  EXPECT_EQ(s.solver.tol, 1e-4);
-  EXPECT_EQ(s.solver.nodeCap, payload::SolverSettings{}.nodeCap);  // the documented default
+  EXPECT_EQ(s.solver.solve.tol, 1e-4);
+  EXPECT_EQ(s.solver.solve.nodeCap, payload::OcpSolveSettings{}.nodeCap);  // the documented default
   EXPECT_EQ(projectError({R"(solver={"bogus":1})"}), "p.json: solver.bogus: unknown key");
   EXPECT_EQ(projectError({R"(task={})"}), "");  // nothing given, nothing changed
   EXPECT_EQ(projectError({"task=3"}), "p.json: task: is a group of keys, not a value (--set)");

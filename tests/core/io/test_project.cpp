@@ -39,11 +39,11 @@ TEST(Project, MinimalFileTakesTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(p.mp, 0.0);
   EXPECT_DOUBLE_EQ(p.gravity.z(), -9.81);
   EXPECT_EQ(p.solver.costates, payload::CostateFormulation::Paper);
-  EXPECT_EQ(p.solver.method, payload::SolverMethod::Collocation);
+  EXPECT_EQ(p.solver.solve.method, payload::SolverMethod::Collocation);
   EXPECT_EQ(p.solver.dynamics, payload::DynamicsKernel::Auto);
-  EXPECT_DOUBLE_EQ(p.solver.tol, 1e-3);
-  EXPECT_DOUBLE_EQ(p.solver.epsilon, 1e-3);
-  EXPECT_DOUBLE_EQ(p.solver.payloadAccuracy, 0.01);
+  EXPECT_DOUBLE_EQ(p.solver.solve.tol, 1e-3);
+  EXPECT_DOUBLE_EQ(p.solver.search.epsilon, 1e-3);
+  EXPECT_DOUBLE_EQ(p.solver.search.accuracy, 0.01);
   const Eigen::MatrixXd R = p.weights.R.matrix(2, "weights.R");
   EXPECT_DOUBLE_EQ(R(0, 0), 1e-5);
   EXPECT_DOUBLE_EQ(R(0, 1), 0.0);
@@ -62,7 +62,7 @@ TEST(Project, OverridesByDottedPath) {
   EXPECT_DOUBLE_EQ(p.task.q0Degrees[0], 30.0);
   EXPECT_DOUBLE_EQ(p.task.q0Degrees[1], -90.0);
   EXPECT_EQ(p.solver.costates, payload::CostateFormulation::Exact);
-  EXPECT_EQ(p.solver.method, payload::SolverMethod::Shooting);
+  EXPECT_EQ(p.solver.solve.method, payload::SolverMethod::Shooting);
   ASSERT_EQ(p.motors.count("joint1"), 1u);
   EXPECT_DOUBLE_EQ(p.motors.at("joint1").stallTorque, 120.0);
 

@@ -57,10 +57,10 @@ TEST(Formulation, ProjectFilesUseTheSameNames) {
       const payload::Project p = payload::loadProjectString(
           minimal, "", {"solver.costates=\"" + fname + "\"", "solver.method=\"" + mname + "\""}, "p.json");
       EXPECT_EQ(p.solver.costates, formulation);
-      EXPECT_EQ(p.solver.method, method);
+      EXPECT_EQ(p.solver.solve.method, method);
       const payload::Project again = payload::loadProjectString(payload::projectToJson(p), "", {}, "again.json");
       EXPECT_EQ(again.solver.costates, formulation) << fname;
-      EXPECT_EQ(again.solver.method, method) << mname;
+      EXPECT_EQ(again.solver.solve.method, method) << mname;
     }
   }
   try {

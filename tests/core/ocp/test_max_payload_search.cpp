@@ -62,7 +62,7 @@ TEST(MaxPayloadSearch, FailFastGivesAFailedAttemptOneMesh) {
 // --tf 1.4 --max-nodes 20000; docs/reproduction.md).
 TEST(MaxPayloadSearch, AFailFastSearchWithoutAnEndIsWalkedAgainWithTwoMeshes) {
   const LoadedProblem loaded = loadProblemFile(kPaperCase, {"task.tf=1.4"});
-  ASSERT_TRUE(loaded.project.solver.searchFailFast);
+  ASSERT_TRUE(loaded.project.solver.search.failFast);
   const PayloadSearchResult r = findMaxPayload(loaded.problem, payloadSearchOptionsFrom(loaded.project.solver));
   ASSERT_TRUE(r.found) << r.message;
   EXPECT_TRUE(r.thoroughPass);
@@ -76,14 +76,14 @@ TEST(MaxPayloadSearch, AFailFastSearchWithoutAnEndIsWalkedAgainWithTwoMeshes) {
 }
 
 TEST(MaxPayloadSearch, FailFastIsAProjectSetting) {
-  EXPECT_TRUE(loadProjectFile(kPaperCase).solver.searchFailFast);
+  EXPECT_TRUE(loadProjectFile(kPaperCase).solver.search.failFast);
   const Project off = loadProjectFile(kPaperCase, {"solver.searchFailFast=false"});
-  EXPECT_FALSE(off.solver.searchFailFast);
+  EXPECT_FALSE(off.solver.search.failFast);
   EXPECT_FALSE(payloadSearchOptionsFrom(off.solver).failFast);
   // Saved and read back.
   EXPECT_FALSE(loadProjectString(projectToJson(off), std::string(PAYLOAD_SOURCE_DIR) + "/models/twolink", {},
                                  "again.json")
-                   .solver.searchFailFast);
+                   .solver.search.failFast);
   try {
     loadProjectFile(kPaperCase, {"solver.searchFailFast=3"});
     FAIL() << "a number was accepted";
@@ -99,8 +99,8 @@ TEST(MaxPayloadSearch, FailFastIsAProjectSetting) {
 TEST(MaxPayloadSearch, TwoThreadsGiveTheOneThreadResultsExactly) {
   const LoadedProblem one = loadProblemFile(kPaperCase);
   const LoadedProblem two = loadProblemFile(kPaperCase, {"solver.threads=2"});
-  EXPECT_EQ(one.project.solver.threads, 1);
-  EXPECT_EQ(two.project.solver.threads, 2);
+  EXPECT_EQ(one.project.solver.solve.threads, 1);
+  EXPECT_EQ(two.project.solver.solve.threads, 2);
   const PayloadSearchResult serial = findMaxPayload(one.problem, payloadSearchOptionsFrom(one.project.solver));
   const PayloadSearchResult parallel = findMaxPayload(two.problem, payloadSearchOptionsFrom(two.project.solver));
   ASSERT_TRUE(serial.found);
@@ -118,7 +118,7 @@ TEST(MaxPayloadSearch, TwoThreadsGiveTheOneThreadResultsExactly) {
 TEST(MaxPayloadSearch, ThreadsIsAProjectSettingWithBounds) {
   const Project p = loadProjectFile(kPaperCase, {"solver.threads=3"});
   EXPECT_EQ(payloadSearchOptionsFrom(p.solver).solve.threads, 3);
-  EXPECT_EQ(loadProjectString(projectToJson(p), std::string(PAYLOAD_SOURCE_DIR) + "/models/twolink").solver.threads, 3);  // round trip
+  EXPECT_EQ(loadProjectString(projectToJson(p), std::string(PAYLOAD_SOURCE_DIR) + "/models/twolink").solver.solve.threads, 3);  // round trip
   for (const char* bad : {"solver.threads=0", "solver.threads=17", "solver.threads=1.5", "solver.threads=\"2\""}) {
     try {
       loadProjectFile(kPaperCase, {bad});

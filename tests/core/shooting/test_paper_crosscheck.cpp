@@ -37,7 +37,7 @@ TEST(PaperCrossCheck, ShootingAndCollocationAgreeAtFourKilograms) {
   const OcpResult shooting = solveOcp(paper.problem, paper.options(SolverMethod::Shooting));
   ASSERT_TRUE(collocation.converged()) << collocation.bvp.message;
   ASSERT_TRUE(shooting.converged()) << shooting.bvp.message;
-  EXPECT_LE(shooting.terminalError, paper.project.solver.epsilon);
+  EXPECT_LE(shooting.terminalError, paper.project.solver.search.epsilon);
   // The shooting trajectory is the integrated one: its ends are where CVODES took them.
   EXPECT_NEAR(shooting.bvp.t(shooting.bvp.nodes() - 1), paper.problem.tf, 1e-12);
   const Deviation d = compare(collocation, shooting);
@@ -62,7 +62,7 @@ TEST(PumaCrossCheck, ShootingAndCollocationAgreeOnTheSixJointArm) {
   const OcpResult shooting = solveOcp(puma.problem, puma.options(SolverMethod::Shooting), &collocation);
   ASSERT_TRUE(collocation.converged()) << collocation.bvp.message;
   ASSERT_TRUE(shooting.converged()) << shooting.bvp.message;
-  EXPECT_LE(shooting.terminalError, puma.project.solver.epsilon);
+  EXPECT_LE(shooting.terminalError, puma.project.solver.search.epsilon);
   const Deviation d = compare(collocation, shooting);
   EXPECT_LE(d.q, 1e-3) << "rad";
   EXPECT_LE(d.qd, 1e-3) << "rad/s";
@@ -85,10 +85,10 @@ TEST(PaperCrossCheck, MaximumPayloadAgrees) {
   const auto paper = loadPaperCase();
   auto search = [&](SolverMethod method) {
     PayloadSearchOptions o;
-    o.mpMin = paper.project.solver.mpMin;
-    o.step = paper.project.solver.step;
-    o.accuracy = paper.project.solver.payloadAccuracy;
-    o.epsilon = paper.project.solver.epsilon;
+    o.mpMin = paper.project.solver.search.mpMin;
+    o.step = paper.project.solver.search.step;
+    o.accuracy = paper.project.solver.search.accuracy;
+    o.epsilon = paper.project.solver.search.epsilon;
     o.solve = paper.options(method);
     return findMaxPayload(paper.problem, o);
   };

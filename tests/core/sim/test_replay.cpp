@@ -50,16 +50,16 @@ TEST(Replay, CollocationReplayErrorFollowsTheTolerance) {
   // Ten times tighter: at least three times closer; and Eq. 26 within ε at either.
   EXPECT_LT(rb.maxDeviation(), ra.maxDeviation() / 3.0);
   EXPECT_LT(rb.terminalMaxAbs, ra.terminalMaxAbs / 3.0);
-  EXPECT_LE(ra.terminalError, loose.project.solver.epsilon);
+  EXPECT_LE(ra.terminalError, loose.project.solver.search.epsilon);
 }
 
 TEST(Replay, AtTheMaximumPayload) {
   const auto paper = loadPaperCase();
   PayloadSearchOptions o;
-  o.mpMin = paper.project.solver.mpMin;
-  o.step = paper.project.solver.step;
-  o.accuracy = paper.project.solver.payloadAccuracy;
-  o.epsilon = paper.project.solver.epsilon;
+  o.mpMin = paper.project.solver.search.mpMin;
+  o.step = paper.project.solver.search.step;
+  o.accuracy = paper.project.solver.search.accuracy;
+  o.epsilon = paper.project.solver.search.epsilon;
   o.solve = paper.options(SolverMethod::Collocation);
   const PayloadSearchResult search = findMaxPayload(paper.problem, o);
   ASSERT_TRUE(search.found) << search.message;
