@@ -117,7 +117,7 @@ Solver::NewtonOutcome Solver::newton(CollocationSystem& system, Eigen::MatrixXd&
   constexpr int kMaxWeakSteps = 30;
   constexpr double kReuseContraction = 0.1;
   int weakSteps = 0;
-  const double tolerance = 0.1 * options_.relTol;
+  const double tolerance = 0.1 * options_.tol;
   const int d = system.dimension();
   Eigen::VectorXd residual, trialResidual, step, next;
   Eigen::MatrixXd trial(Y.rows(), Y.cols());
@@ -221,7 +221,7 @@ BvpSolution Solver::run(Eigen::VectorXd t, Eigen::MatrixXd Y) {
                     Eigen::MatrixXd::Zero(d, t.size()));
     }
   }
-  if (t.size() > options_.maxNodes) {
+  if (t.size() > options_.nodeCap) {
     return finish(BvpStatus::NodeCap, "not converged: the initial mesh exceeds the node cap", t, Y,
                   Eigen::MatrixXd::Zero(d, t.size()));
   }
@@ -252,17 +252,17 @@ BvpSolution Solver::run(Eigen::VectorXd t, Eigen::MatrixXd Y) {
                     Y, system->slopes());
     }
     F = system->slopes();
-    if (!intervalResiduals(problem_, t, Y, F, options_.relTol, options_.absTol, residuals,
+    if (!intervalResiduals(problem_, t, Y, F, options_.tol, options_.absTol, residuals,
                            &system->midpointSlopes(), evaluators_)) {
       return finish(BvpStatus::NonFinite, "not converged: non-finite residual of the interpolant", t, Y, F);
     }
     lastResidual_ = residuals.maxCoeff();
     if (outcome == NewtonOutcome::Converged) {
       failedMeshes = 0;
-      if (lastResidual_ < options_.relTol) {
+      if (lastResidual_ < options_.tol) {
         return finish(BvpStatus::Converged,
                       format("converged: largest residual %.3g below the tolerance %.3g", lastResidual_,
-                             options_.relTol),
+                             options_.tol),
                       t, Y, F);
       }
     } else if (++failedMeshes >= options_.maxFailedMeshes) {
@@ -272,11 +272,11 @@ BvpSolution Solver::run(Eigen::VectorXd t, Eigen::MatrixXd Y) {
                  failedMeshes, lastResidual_),
           t, Y, F);
     }
-    refineMesh(t, Y, F, residuals, options_.relTol, newT, newY, meshIteration < options_.mergeMeshes);
-    if (newT.size() > options_.maxNodes) {
+    refineMesh(t, Y, F, residuals, options_.tol, newT, newY, meshIteration < options_.mergeMeshes);
+    if (newT.size() > options_.nodeCap) {
       return finish(BvpStatus::NodeCap,
                     format("not converged: the mesh needs %.0f nodes, over the cap of %.0f",
-                           double(newT.size()), double(options_.maxNodes)),
+                           double(newT.size()), double(options_.nodeCap)),
                     t, Y, F);
     }
     if (newT.size() == t.size() && (newT - t).cwiseAbs().maxCoeff() == 0.0 &&
@@ -298,7 +298,7 @@ BvpSolution solveCollocation(BvpProblem& problem, const Eigen::VectorXd& t, cons
                              const CollocationOptions& options) {
   // The cancel flag and the time cap are also polled at every evaluation of f (StopPolling.hpp).
   const auto now = Clock::now();
-  const double cap = std::clamp(options.maxTime_s, 0.0, 1e7);  // s
+  const double cap = std::clamp(options.timeCap, 0.0, 1e7);  // s
   const auto deadline = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(cap));
   PollingProblem polled(problem, options.cancel, deadline);
   // More threads: a clone of the problem per extra thread, each behind its own polling.

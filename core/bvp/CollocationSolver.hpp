@@ -18,10 +18,10 @@ namespace payload::bvp {
 
 class BvpProblem;
 
-// relTol, absTol, maxNewtonIterations (total over all meshes), maxTime_s and cancel:
+// tol, absTol, maxNewtonIterations (total over all meshes), timeCap and cancel:
 // NewtonLimits (SolveLimits.hpp).
 struct CollocationOptions : NewtonLimits {
-  int maxNodes = 2000;  // node cap: fail fast when refinement runs away
+  int nodeCap = 2000;  // node cap: fail fast when refinement runs away
   int maxNewtonPerMesh = 40;
   int maxMeshIterations = 40;
   int maxFailedMeshes = 2;  // consecutive meshes on which Newton fails before giving up

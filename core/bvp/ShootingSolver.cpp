@@ -289,7 +289,7 @@ BvpSolution Shooter::run(const Eigen::VectorXd& t, const Eigen::MatrixXd& Y) {
   chooseNodes(t, Y, M_, options_.nodesFromMesh, tau_, S_);
 
   SegmentSettings settings;
-  settings.relTol = options_.relTol * options_.integratorTolFactor;
+  settings.relTol = options_.tol * options_.integratorTolFactor;
   // Absolute tolerance per component from the guess's magnitudes.
   settings.absTol = settings.relTol * componentScale(Y, options_.absTol);
   settings.maxSteps = options_.maxStepsPerSegment;
@@ -300,7 +300,7 @@ BvpSolution Shooter::run(const Eigen::VectorXd& t, const Eigen::MatrixXd& Y) {
   settings.switchingCount = options_.switching ? options_.switchingCount : 0;
   settings.cancel = options_.cancel;
   settings.deadline = start_ + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(std::max(0.0, options_.maxTime_s)));
+                                   std::chrono::duration<double>(std::max(0.0, options_.timeCap)));
   try {
     integrator_ = std::make_unique<SegmentIntegrator>(problem_, settings);
   } catch (const std::exception& error) {
@@ -309,7 +309,7 @@ BvpSolution Shooter::run(const Eigen::VectorXd& t, const Eigen::MatrixXd& Y) {
 
   constexpr double kSigma = 0.2;
   constexpr int kMaxHalvings = 6;
-  const double tolerance = 0.1 * options_.relTol;
+  const double tolerance = 0.1 * options_.tol;
   // The defects F always come from integrations without sensitivities, the same as the
   // line search's trials and the final pass: with them in CVODES' error test the step
   // sequence differs, and so would F by the integration error, a noise floor the line

@@ -22,12 +22,12 @@ namespace payload::bvp {
 
 class BvpProblem;
 
-// NewtonLimits (SolveLimits.hpp): relTol, the BVP tolerance (Newton stops when its scaled
-// correction is below relTol/10); absTol, the floor of the componentwise scales; the Newton
-// cap (50 here), maxTime_s and cancel.
+// NewtonLimits (SolveLimits.hpp): tol, the BVP tolerance (Newton stops when its scaled
+// correction is below tol/10); absTol, the floor of the componentwise scales; the Newton
+// cap (50 here), timeCap and cancel.
 struct ShootingOptions : NewtonLimits {
   ShootingOptions() { maxNewtonIterations = 50; }
-  // CVODES rtol = relTol · this (atol = rtol · each component's scale). 1e-2 is not
+  // CVODES rtol = tol · this (atol = rtol · each component's scale). 1e-2 is not
   // enough on the paper's case: the state–costate system amplifies the local errors
   // (docs/solvers.md has the figures).
   double integratorTolFactor = 1e-4;

@@ -14,10 +14,10 @@
 namespace payload::bvp {
 
 struct NewtonLimits {
-  double relTol = 1e-3;           // residual tolerance, relative
+  double tol = 1e-3;              // residual tolerance, relative (bvp4c's RelTol)
   double absTol = 1e-6;           // residual threshold, absolute
   int maxNewtonIterations = 150;  // total over all meshes (collocation) or of the solve (shooting)
-  double maxTime_s = 60.0;        // wall-time cap, s
+  double timeCap = 60.0;         // wall-time cap, s
   const std::atomic<bool>* cancel = nullptr;
 };
 
@@ -36,7 +36,7 @@ struct BvpProgress {
 inline BvpStatus checkLimits(const NewtonLimits& limits, std::chrono::steady_clock::time_point start,
                              int newtonIterations) {
   if (limits.cancel && limits.cancel->load(std::memory_order_relaxed)) return BvpStatus::Cancelled;
-  if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limits.maxTime_s) {
+  if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > limits.timeCap) {
     return BvpStatus::TimeCap;
   }
   if (newtonIterations >= limits.maxNewtonIterations) return BvpStatus::IterationCap;

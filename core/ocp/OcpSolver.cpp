@@ -97,10 +97,10 @@ class Attempts {
 
   // The solve options' tolerances and caps as the BVP solver's, with the remaining time.
   void limitsFor(bvp::NewtonLimits& limits) const {
-    limits.relTol = options_.tol;
+    limits.tol = options_.tol;
     limits.absTol = options_.absTol;
     limits.maxNewtonIterations = options_.maxNewtonIterations;
-    limits.maxTime_s = std::max(1e-3, options_.timeCap - elapsed(start_));
+    limits.timeCap = std::max(1e-3, options_.timeCap - elapsed(start_));
     limits.cancel = options_.cancel;
   }
 
@@ -131,7 +131,7 @@ class Attempts {
     if (options_.method == SolverMethod::Shooting) return shoot(system, p, t, y, stage, step, parameter);
     bvp::CollocationOptions c;
     limitsFor(c);
-    c.maxNodes = options_.nodeCap;
+    c.nodeCap = options_.nodeCap;
     c.maxFailedMeshes = options_.maxFailedMeshes;
     if (options_.mergeEveryMesh) c.mergeMeshes = c.maxMeshIterations;
     c.threads = options_.threads;

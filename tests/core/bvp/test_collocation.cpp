@@ -144,7 +144,7 @@ TEST(Collocation, FourthOrderOnUniformMeshes) {
   // by 2⁴ when h halves.
   Harmonic problem;
   CollocationOptions loose;
-  loose.relTol = 10.0;
+  loose.tol = 10.0;
   double errors[2];
   const int sizes[2] = {6, 11};
   for (int k = 0; k < 2; ++k) {
@@ -169,7 +169,7 @@ TEST(Collocation, BratuMatchesClosedForm) {
   for (double x = 0; x <= 1.0; x += 0.05) EXPECT_NEAR(solution.sample(x)(0), problem.exact(x), 2e-4);
   // A tight tolerance converges to the closed form.
   CollocationOptions tight;
-  tight.relTol = 1e-8;
+  tight.tol = 1e-8;
   tight.absTol = 1e-11;
   solution = solveCollocation(problem, uniformMesh(0, 1, 4), Eigen::MatrixXd::Zero(2, 4), tight);
   ASSERT_TRUE(solution.converged()) << solution.message;
@@ -249,7 +249,7 @@ TEST(Collocation, BratuBeyondTheFoldHasNoSolution) {
   // For λ above ≈ 3.5138 Bratu's problem has no solution: the solver must say so, in bounded work.
   Bratu problem(5.0);
   CollocationOptions options;
-  options.maxTime_s = 10.0;
+  options.timeCap = 10.0;
   const BvpSolution solution =
       solveCollocation(problem, uniformMesh(0, 1, 10), Eigen::MatrixXd::Zero(2, 10), options);
   EXPECT_FALSE(solution.converged());
@@ -304,13 +304,13 @@ TEST(Collocation, NonFiniteValuesEndTheSolve) {
 TEST(Collocation, NodeAndIterationCaps) {
   BoundaryLayer problem(1e-6);
   CollocationOptions options;
-  options.maxNodes = 30;
+  options.nodeCap = 30;
   BvpSolution solution =
       solveCollocation(problem, uniformMesh(0, 1, 5), Eigen::MatrixXd::Zero(2, 5), options);
   EXPECT_EQ(solution.status, BvpStatus::NodeCap) << solution.message;
   EXPECT_LE(solution.nodes(), 30);
 
-  options.maxNodes = 2000;
+  options.nodeCap = 2000;
   options.maxNewtonIterations = 1;
   Bratu bratu(1.0);
   solution = solveCollocation(bratu, uniformMesh(0, 1, 5), Eigen::MatrixXd::Zero(2, 5), options);

@@ -156,8 +156,8 @@ TEST(CancelLatency, MeshRefinement) {
     RefinementSpy spy(system, canceller);
     spy.mesh_ = t;
     payload::bvp::CollocationOptions options;
-    options.relTol = 1e-8;
-    options.maxNodes = 100000;
+    options.tol = 1e-8;
+    options.nodeCap = 100000;
     options.cancel = canceller.flag();
     options.progress = [&](const payload::bvp::BvpProgress& p) { spy.mesh_ = *p.t; };
     const auto start = Clock::now();
@@ -211,7 +211,7 @@ TEST(CancelLatency, ShootingIntegration) {
     Canceller canceller(10ms);
     CountingProblem counting(system, canceller, 50);
     payload::bvp::ShootingOptions options;
-    options.relTol = 1e-8;
+    options.tol = 1e-8;
     options.integratorTolFactor = 1e-4;
     options.segments = 1;
     options.nodesFromMesh = false;

@@ -161,7 +161,7 @@ TEST(Shooting, HarmonicMatchesSineWithDenseOutput) {
   const double b = std::numbers::pi / 2;
   const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(5, 0.0, b);
   ShootingOptions options;
-  options.relTol = 1e-4;
+  options.tol = 1e-4;
   options.segments = 4;
   const BvpSolution solution = solveShooting(problem, t, Eigen::MatrixXd::Zero(2, 5), options);
   ASSERT_EQ(solution.status, BvpStatus::Converged) << solution.message;
@@ -182,7 +182,7 @@ TEST(Shooting, BratuMatchesClosedForm) {
   Bratu problem(1.0);
   const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(11, 0.0, 1.0);
   ShootingOptions options;
-  options.relTol = 1e-5;
+  options.tol = 1e-5;
   options.segments = 10;
   const BvpSolution solution = solveShooting(problem, t, Eigen::MatrixXd::Zero(2, 11), options);
   ASSERT_EQ(solution.status, BvpStatus::Converged) << solution.message;
@@ -197,12 +197,12 @@ TEST(Shooting, BratuMatchesClosedForm) {
 TEST(Shooting, WarmStartFromCollocationTakesItsNodes) {
   Bratu problem(2.0);
   CollocationOptions c;
-  c.relTol = 1e-4;
+  c.tol = 1e-4;
   const BvpSolution collocation =
       solveCollocation(problem, Eigen::VectorXd::LinSpaced(7, 0.0, 1.0), Eigen::MatrixXd::Zero(2, 7), c);
   ASSERT_TRUE(collocation.converged());
   ShootingOptions options;
-  options.relTol = 1e-5;
+  options.tol = 1e-5;
   options.segments = 5;
   int calls = 0;
   bool nodesOnMesh = true;
@@ -253,7 +253,7 @@ TEST(Shooting, CancelledInsideTheIntegration) {
   problem.cancelAfter = 10;
   problem.flag = &cancel;
   ShootingOptions options;
-  options.relTol = 1e-6;
+  options.tol = 1e-6;
   options.segments = 2;
   options.cancel = &cancel;
   const BvpSolution solution =
@@ -269,7 +269,7 @@ TEST(Shooting, CancelledFromTheProgressCallback) {
   std::atomic<bool> cancel{false};
   ShootingOptions options;
   options.cancel = &cancel;
-  options.relTol = 1e-8;
+  options.tol = 1e-8;
   int reports = 0;
   options.progress = [&](const BvpProgress&) {
     if (++reports >= 1) cancel = true;
@@ -283,14 +283,14 @@ TEST(Shooting, CancelledFromTheProgressCallback) {
 TEST(Shooting, IterationAndTimeCaps) {
   Bratu problem(3.4);
   ShootingOptions options;
-  options.relTol = 1e-8;
+  options.tol = 1e-8;
   options.maxNewtonIterations = 1;
   const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(11, 0.0, 1.0);
   BvpSolution solution = solveShooting(problem, t, Eigen::MatrixXd::Zero(2, 11), options);
   EXPECT_EQ(solution.status, BvpStatus::IterationCap);
   EXPECT_EQ(solution.stats.newtonIterations, 1);
   options.maxNewtonIterations = 50;
-  options.maxTime_s = 0.0;
+  options.timeCap = 0.0;
   solution = solveShooting(problem, t, Eigen::MatrixXd::Zero(2, 11), options);
   EXPECT_EQ(solution.status, BvpStatus::TimeCap);
 }
