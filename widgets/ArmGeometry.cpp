@@ -12,12 +12,14 @@
 namespace payload::widgets {
 
 ArmGeometry::ArmGeometry(std::shared_ptr<const RobotModel> model)
-    : model_(std::move(model)), data_(std::make_unique<DynamicsData<double>>(*model_)) {}
+    : model_(std::move(model)),
+      dynamics_(DynamicsModel::build(*model_)),
+      data_(std::make_unique<DynamicsData<double>>(*dynamics_)) {}
 
 ArmGeometry::~ArmGeometry() = default;
 
 std::vector<Eigen::Vector3d> ArmGeometry::stickPoints(const Eigen::VectorXd& q) const {
-  forwardKinematics<double>(*model_, *data_, q);
+  forwardKinematics<double>(*dynamics_, *data_, q);
   std::vector<Eigen::Vector3d> points{Eigen::Vector3d::Zero()};
   for (int i = 0; i < model_->dof(); ++i) points.push_back(bodyFrame(*data_, i).translation());
   points.push_back(data_->payloadPosition);
@@ -25,7 +27,7 @@ std::vector<Eigen::Vector3d> ArmGeometry::stickPoints(const Eigen::VectorXd& q) 
 }
 
 std::vector<Eigen::Isometry3d> ArmGeometry::bodyFrames(const Eigen::VectorXd& q) const {
-  forwardKinematics<double>(*model_, *data_, q);
+  forwardKinematics<double>(*dynamics_, *data_, q);
   std::vector<Eigen::Isometry3d> frames;
   for (int i = 0; i < model_->dof(); ++i) frames.push_back(bodyFrame(*data_, i));
   return frames;
@@ -44,7 +46,7 @@ const std::vector<std::vector<Eigen::Vector2d>>& ArmGeometry::workspaceOutline()
     return {-std::numbers::pi, std::numbers::pi};
   };
   auto add = [&](const Eigen::VectorXd& q) {
-    forwardKinematics<double>(*model_, *data_, q);
+    forwardKinematics<double>(*dynamics_, *data_, q);
     const Eigen::Vector3d& p = data_->payloadPosition;
     const double r = std::hypot(p.x(), p.z());
     const double a = std::atan2(p.z(), p.x());

@@ -15,6 +15,7 @@
 namespace payload {
 template <class Scalar>
 struct DynamicsData;
+struct DynamicsModel;
 struct Trajectory;
 }  // namespace payload
 
@@ -36,6 +37,7 @@ class ArmGeometry {
 
  private:
   std::shared_ptr<const RobotModel> model_;
+  std::shared_ptr<const DynamicsModel> dynamics_;
   std::unique_ptr<DynamicsData<double>> data_;
   mutable std::vector<std::vector<Eigen::Vector2d>> outline_;
   mutable bool outlineDone_ = false;

@@ -27,8 +27,9 @@ struct ReleaseOnExit {
 std::function<void(const OcpProgress&)> progressEmitter(SolverWorker* worker, quint64 id,
                                                         std::shared_ptr<const RobotModel> model) {
   auto last = std::make_shared<Clock::time_point>(Clock::now() - kProgressInterval);
-  auto data = std::make_shared<DynamicsData<double>>(*model);
-  return [worker, id, model, last, data](const OcpProgress& p) {
+  std::shared_ptr<const DynamicsModel> dynamics = DynamicsModel::build(*model);
+  auto data = std::make_shared<DynamicsData<double>>(*dynamics);
+  return [worker, id, model, dynamics, last, data](const OcpProgress& p) {
     const auto now = Clock::now();
     if (now - *last < kProgressInterval) return;
     *last = now;
@@ -46,7 +47,7 @@ std::function<void(const OcpProgress&)> progressEmitter(SolverWorker* worker, qu
       s.q = p.y->topRows(n);
       s.payload.resize(3, s.q.cols());
       for (Eigen::Index k = 0; k < s.q.cols(); ++k) {
-        forwardKinematics<double>(*model, *data, s.q.col(k));
+        forwardKinematics<double>(*dynamics, *data, s.q.col(k));
         s.payload.col(k) = data->payloadPosition;
       }
     }

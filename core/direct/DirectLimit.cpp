@@ -78,7 +78,7 @@ WarmStart inverseDynamicsGuess(const OptimalControlProblem& problem, double mp, 
     out.q.col(k) = problem.q0 + p * dq;
     out.qd.col(k) = dp * dq;
     qdd = ddp * dq;
-    inverseDynamics(*problem.model, ws, out.q.col(k), out.qd.col(k), qdd, mp, tau);
+    inverseDynamics(ws, out.q.col(k), out.qd.col(k), qdd, mp, tau);
     out.U.col(k) = tau;
   }
   return out;

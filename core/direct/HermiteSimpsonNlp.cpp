@@ -154,14 +154,14 @@ void HermiteSimpsonNlp::evaluate(const double* x) {
       qd_(i) = x[var(j, 1, i)];
       U_(i) = x[var(j, 2, i)];
     }
-    forwardDynamicsDerivatives(*model_, ws_, q_, qd_, U_, mp, d_);  // Eq. 5–6 and exact derivatives
+    forwardDynamicsDerivatives(ws_, q_, qd_, U_, mp, d_);  // Eq. 5–6 and exact derivatives
     qdd_.col(j) = d_.qdd;
     J_[j].leftCols(n_) = d_.dqdd_dq;
     J_[j].middleCols(n_, n_) = d_.dqdd_dqd;
     J_[j].rightCols(n_) = d_.Z;
     // τ is affine in the point mass mp at fixed (q, q̇, q̈): ∂τ/∂mp = τ(1) − τ(0), exactly.
-    inverseDynamics(*model_, ws_, q_, qd_, d_.qdd, 0.0, tau0_);
-    inverseDynamics(*model_, ws_, q_, qd_, d_.qdd, 1.0, tau1_);
+    inverseDynamics(ws_, q_, qd_, d_.qdd, 0.0, tau0_);
+    inverseDynamics(ws_, q_, qd_, d_.qdd, 1.0, tau1_);
     dqdd_dmp_.col(j) = -d_.Z * (tau1_ - tau0_);  // D ∂q̈/∂mp + ∂τ/∂mp = 0
   }
   std::copy(x, x + variables(), x_.data());
@@ -373,11 +373,11 @@ void HermiteSimpsonNlp::firstDerivatives(const Eigen::VectorXd& q, const Eigen::
                                          const Eigen::VectorXd& U, const Eigen::VectorXd& mu, double mp,
                                          Eigen::VectorXd& out) {
   out.resize(3 * n_ + 1);
-  costateTerms(*model_, ws_, q, qd, U, mu, mp, ct_, false);
+  costateTerms(ws_, q, qd, U, mu, mp, ct_, false);
   out.head(2 * n_) = ct_.g;              // [∂q̈/∂qᵀ μ; ∂q̈/∂q̇ᵀ μ]
   out.segment(2 * n_, n_) = ct_.Z * mu;  // ∂q̈/∂U = Z, symmetric
-  inverseDynamics(*model_, ws_, q, qd, ct_.qdd, 0.0, tau0_);
-  inverseDynamics(*model_, ws_, q, qd, ct_.qdd, 1.0, tau1_);
+  inverseDynamics(ws_, q, qd, ct_.qdd, 0.0, tau0_);
+  inverseDynamics(ws_, q, qd, ct_.qdd, 1.0, tau1_);
   out(3 * n_) = -(ct_.Z * mu).dot(tau1_ - tau0_);  // μᵀ ∂q̈/∂mp
 }
 
@@ -417,7 +417,7 @@ void HermiteSimpsonNlp::hessianEntries(const double* x, const double* lambda,
         qd_(i) = x[var(j, 1, i)];
         U_(i) = x[var(j, 2, i)];
       }
-      costateTerms(*model_, ws_, q_, qd_, U_, mu_, mp, ct_, true);
+      costateTerms(ws_, q_, qd_, U_, mu_, mp, ct_, true);
       Eigen::MatrixXd block = Eigen::MatrixXd::Zero(w, w);
       block.topLeftCorner(2 * n, 2 * n) = ct_.dg_dX;
       block.block(2 * n, 0, n, n) = ct_.dZlambda_dq;  // ∂²/∂U_i∂q_j

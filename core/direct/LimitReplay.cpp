@@ -31,14 +31,14 @@ class ArmUnderTorque : public bvp::BvpProblem {
     f.resize(2 * n);
     f.head(n) = x.tail(n);
     if (J) {
-      forwardDynamicsDerivatives(*model_, ws_, x.head(n), x.tail(n), sample_.U, mp_, d_);
+      forwardDynamicsDerivatives(ws_, x.head(n), x.tail(n), sample_.U, mp_, d_);
       f.tail(n) = d_.qdd;
       J->setZero(2 * n, 2 * n);
       J->block(0, n, n, n).setIdentity();
       J->block(n, 0, n, n) = d_.dqdd_dq;
       J->block(n, n, n, n) = d_.dqdd_dqd;
     } else {
-      forwardDynamics(*model_, ws_, x.head(n), x.tail(n), sample_.U, mp_, qdd_);
+      forwardDynamics(ws_, x.head(n), x.tail(n), sample_.U, mp_, qdd_);
       f.tail(n) = qdd_;
     }
   }

@@ -44,7 +44,7 @@ HsInterpolant limitMotion(const OptimalControlProblem& problem, const LimitResul
   Eigen::MatrixXd qdd(problem.dof(), 2 * N + 1);
   Eigen::VectorXd a(problem.dof());
   for (int j = 0; j <= 2 * N; ++j) {
-    forwardDynamics(*model, ws, limit.q.col(j), limit.qd.col(j), limit.U.col(j), limit.mpLimit,
+    forwardDynamics(ws, limit.q.col(j), limit.qd.col(j), limit.U.col(j), limit.mpLimit,
                     a);  // Eq. 5–6
     qdd.col(j) = a;
   }
@@ -118,7 +118,7 @@ Trajectory sampleLimitTrajectory(const OptimalControlProblem& problem, const Lim
     out.payload.col(s) = system.payloadPosition(v.q);
     if (haveCostates) {
       out.lambda.col(s) = costateAt(limit.lambda, midpoints, t);
-      forwardDynamics(*model, ws, v.q, v.qd, v.U, mp, a);
+      forwardDynamics(ws, v.q, v.qd, v.U, mp, a);
       out.H(s) = out.lambda.col(s).head(n).dot(v.qd) + out.lambda.col(s).tail(n).dot(a);
     } else {
       out.lambda.col(s).setConstant(NAN);

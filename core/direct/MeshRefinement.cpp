@@ -41,7 +41,7 @@ Eigen::VectorXd payloadErrorPerInterval(const RobotModel& model, double mp, cons
     Eigen::VectorXd integral;  // ∫|r_i| dt over interval k: rad, rad/s
     for (double sigma : {0.25, 0.75}) {
       motion.evaluate(k, sigma, s);
-      forwardDynamics(model, ws, s.q, s.qd, s.U, mp, qdd);  // Eq. 5–6
+      forwardDynamics(ws, s.q, s.qd, s.U, mp, qdd);  // Eq. 5–6
       Eigen::VectorXd r(2 * s.q.size());
       r << s.dq - s.qd, s.dqd - qdd;
       if (integral.size() == 0) integral = Eigen::VectorXd::Zero(r.size());

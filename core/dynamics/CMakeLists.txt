@@ -1,6 +1,7 @@
 # Rigid-body dynamics templated on the scalar.
 target_sources(payload_dynamics PRIVATE
   ChainConstants.cpp
+  DynamicsModel.cpp
   PlanarChain.cpp
   Kinematics.cpp
   Rnea.cpp

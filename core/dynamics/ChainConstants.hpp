@@ -41,22 +41,8 @@ struct ChainConstants {
   static ChainConstants fromModel(const RobotModel& model);
 
   int dof() const { return static_cast<int>(joints.size()); }
-  // Body i's inertia, with the payload point mass mp (kg) added when i is the tip body.
-  // Every RNEA and CRBA pass asks for each body, so the tip's sum is kept for the last mp
-  // (a ChainConstants belongs to one DynamicsData, used by one thread at a time).
-  BodyConstants body(int i, double mp) const {
-    if (i != dof() - 1 || mp == 0.0) return bodies[static_cast<std::size_t>(i)];
-    if (!(mp == tipMp_)) {
-      tip_ = tipWithPayload(mp);
-      tipMp_ = mp;
-    }
-    return tip_;
-  }
-
- private:
+  // The tip body's inertia with the payload point mass mp (kg) added at payloadOffset.
   BodyConstants tipWithPayload(double mp) const;
-  mutable double tipMp_ = 0.0;  // kg, the payload tip_ holds (0: none yet)
-  mutable BodyConstants tip_;
 };
 
 }  // namespace payload

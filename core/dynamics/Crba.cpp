@@ -2,6 +2,6 @@
 
 namespace payload {
 
-template void crba<double>(const RobotModel&, DynamicsData<double>&, const Eigen::VectorXd&, double);
+template void crba<double>(const DynamicsModel&, DynamicsData<double>&, const Eigen::VectorXd&, double);
 
 }  // namespace payload

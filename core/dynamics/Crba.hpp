@@ -10,8 +10,8 @@ namespace payload {
 // point mass mp (kg) on the tip body. Also fills data.Rrel/prel and the composite bodies
 // (data.plane's for a planar chain, DynamicsData::planar).
 template <class Scalar>
-void crba(const RobotModel& model, DynamicsData<Scalar>& data, const VectorX<Scalar>& q, double mp);
+void crba(const DynamicsModel& model, DynamicsData<Scalar>& data, const VectorX<Scalar>& q, double mp);
 
-extern template void crba<double>(const RobotModel&, DynamicsData<double>&, const Eigen::VectorXd&, double);
+extern template void crba<double>(const DynamicsModel&, DynamicsData<double>&, const Eigen::VectorXd&, double);
 
 }  // namespace payload

@@ -11,26 +11,26 @@
 namespace payload {
 
 template <class Scalar>
-void crba(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX<Scalar>& q, double mp) {
+void crba(const DynamicsModel& model, DynamicsData<Scalar>& data, const VectorX<Scalar>& q, double mp) {
   using namespace spatial;
   using V3 = Vector3<Scalar>;
   const int n = data.dof();
   if (q.size() != n) throw std::invalid_argument("crba: q must have one entry per joint");
-  if (data.planar) {
-    planar::crba(data, q, mp);
+  if (model.planar) {
+    planar::crba(model, data, q, mp);
     return;
   }
-  jointTransforms(data, q);
+  jointTransforms(model.chain, data, q);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const BodyConstants b = data.chain.body(i, mp);
+    const BodyConstants b = data.body(model.chain, i, mp);
     data.compositeMass[k] = Scalar(b.m);
     data.compositeH[k] = b.h.cast<Scalar>();
     data.compositeJ[k] = b.Io.cast<Scalar>();
   }
   for (int i = n - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
-    const JointConstants& ji = data.chain.joints[k];
+    const JointConstants& ji = model.chain.joints[k];
     const Scalar& M = data.compositeMass[k];
     const V3& H = data.compositeH[k];
     const Matrix3<Scalar>& J = data.compositeJ[k];
@@ -50,7 +50,7 @@ void crba(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX
       const auto c = static_cast<std::size_t>(j + 1);
       L = mul(data.Rrel[c], L);
       K = mul(data.Rrel[c], K) + cross(data.prel[c], L);
-      const JointConstants& jj = data.chain.joints[static_cast<std::size_t>(j)];
+      const JointConstants& jj = model.chain.joints[static_cast<std::size_t>(j)];
       data.D(j, i) = jj.prismatic ? dot(jj.axis, L) : dot(jj.axis, K);
       data.D(i, j) = data.D(j, i);
     }

@@ -18,7 +18,7 @@ class DerivativeEngineN final : public DerivativeEngine {
   using D1 = ad::Dual<N>;
   using D2 = ad::Dual2<N>;
 
-  explicit DerivativeEngineN(const RobotModel& model)
+  explicit DerivativeEngineN(const DynamicsModel& model)
       : n_(model.dof()),
         data1_(model),
         data2_(model),
@@ -31,7 +31,7 @@ class DerivativeEngineN final : public DerivativeEngine {
         adjoint1_(n_),
         grad1_(2 * n_) {}
 
-  void rneaJacobian(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+  void rneaJacobian(const DynamicsModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                     const Eigen::VectorXd& a, double mp, const Eigen::Vector3d& gravity,
                     Eigen::MatrixXd& dtau_dX) override {
     seedStates(q, qd);
@@ -41,7 +41,7 @@ class DerivativeEngineN final : public DerivativeEngine {
       for (int j = 0; j < 2 * n_; ++j) dtau_dX(i, j) = data1_.tau(i).d[j];
   }
 
-  void costateHessianReverse(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+  void costateHessianReverse(const DynamicsModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                              const Eigen::VectorXd& a0, const Eigen::MatrixXd& A, const Eigen::VectorXd& mu,
                              double mp, const Eigen::MatrixXd& dDmu_dX, Eigen::MatrixXd& H) override {
     const int m = 2 * n_;
@@ -51,8 +51,8 @@ class DerivativeEngineN final : public DerivativeEngine {
       for (int j = 0; j < m; ++j) a1_(i).d[j] = A(i, j);
     }
     rnea(model, data1_, q1_, qd1_, a1_, mp, model.gravity);
-    adjoint::prepare(data1_, adjoint1_, qd1_, mp, model.gravity);
-    adjoint::sweep(data1_, adjoint1_, mu, grad1_);
+    adjoint::prepare(model, data1_, adjoint1_, qd1_, mp, model.gravity);
+    adjoint::sweep(model, data1_, adjoint1_, mu, grad1_);
     for (int r = 0; r < m; ++r)
       for (int c = 0; c < m; ++c) H(r, c) = grad1_(r).d[c];
     H.noalias() += A.transpose() * dDmu_dX;
@@ -61,7 +61,7 @@ class DerivativeEngineN final : public DerivativeEngine {
       for (int c = r + 1; c < m; ++c) H(r, c) = H(c, r) = 0.5 * (H(r, c) + H(c, r));
   }
 
-  void costateHessian(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+  void costateHessian(const DynamicsModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                       const Eigen::VectorXd& a0, const Eigen::MatrixXd& A, const Eigen::VectorXd& mu,
                       double mp, Eigen::MatrixXd& H) override {
     for (int i = 0; i < n_; ++i) {
@@ -107,7 +107,7 @@ class DerivativeEngineN final : public DerivativeEngine {
 
 }  // namespace
 
-std::unique_ptr<DerivativeEngine> DerivativeEngine::create(const RobotModel& model) {
+std::unique_ptr<DerivativeEngine> DerivativeEngine::create(const DynamicsModel& model) {
   switch (model.dof()) {
     case 1:
       return std::make_unique<DerivativeEngineN<2>>(model);

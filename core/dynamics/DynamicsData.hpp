@@ -1,12 +1,12 @@
 #pragma once
 
 // Scratch space for one evaluation of the rigid-body algorithms on scalar type Scalar
-// (double, or an AD scalar from core/dynamics/Dual.hpp), Pinocchio style: built once from
-// a RobotModel, reused for every call, so the algorithms never allocate. One DynamicsData
-// serves one model; build a new one if the model changes.
+// (double, or an AD scalar from core/dynamics/Dual.hpp), Pinocchio's Data: sized once from a
+// DynamicsModel, reused for every call, so the algorithms never allocate. It holds nothing of
+// the arm but scratch and the caches keyed on the last call's arguments, so one DynamicsData
+// serves the one DynamicsModel it was built for, on one thread at a time.
 
-#include "core/dynamics/ChainConstants.hpp"
-#include "core/dynamics/PlanarChain.hpp"
+#include "core/dynamics/DynamicsModel.hpp"
 
 #include <Eigen/Core>
 
@@ -65,11 +65,8 @@ struct PlanarState {
 
 template <class Scalar>
 struct DynamicsData {
-  explicit DynamicsData(const RobotModel& model)
-      : chain(ChainConstants::fromModel(model)),
-        planar(PlanarChain::forModel(model, chain)),
-        plane(static_cast<std::size_t>(chain.dof())) {
-    const auto n = static_cast<std::size_t>(chain.dof());
+  explicit DynamicsData(const DynamicsModel& model) : plane(static_cast<std::size_t>(model.dof())), n_(model.dof()) {
+    const auto n = static_cast<std::size_t>(n_);
     Rrel.resize(n);
     prel.resize(n);
     sinq.resize(n);
@@ -84,20 +81,28 @@ struct DynamicsData {
     compositeMass.resize(n);
     compositeH.resize(n);
     compositeJ.resize(n);
-    tau.resize(chain.dof());
-    D.resize(chain.dof(), chain.dof());
+    tau.resize(n_);
+    D.resize(n_, n_);
     // Sized once (the algorithms never allocate); NaN matches no q.
     if constexpr (std::is_same_v<Scalar, double>)
-      transformsAt.setConstant(chain.dof(), std::numeric_limits<double>::quiet_NaN());
+      transformsAt.setConstant(n_, std::numeric_limits<double>::quiet_NaN());
   }
 
-  int dof() const { return chain.dof(); }
+  int dof() const { return n_; }
 
-  ChainConstants chain;  // fixed after construction: the cached joint transforms depend on it
-  // Set when every joint is revolute about parallel axes (and the model asks for the
-  // automatic kernel): rnea, crba and the adjoint sweeps then run the planar kernel, which
-  // fills `plane` and data.tau / data.D, not the spatial quantities below.
-  std::optional<PlanarChain> planar;
+  // Body i's inertia, with the payload point mass mp (kg) added when i is the tip body. Every
+  // RNEA and CRBA pass asks for each body, so the tip's sum is kept for the last mp.
+  BodyConstants body(const ChainConstants& chain, int i, double mp) const {
+    if (i != n_ - 1 || mp == 0.0) return chain.bodies[static_cast<std::size_t>(i)];
+    if (!(mp == tipMp_)) {
+      tip_ = chain.tipWithPayload(mp);
+      tipMp_ = mp;
+    }
+    return tip_;
+  }
+
+  // The planar kernel's quantities, when DynamicsModel::planar is set: rnea, crba and the
+  // adjoint sweeps then fill `plane` and tau / D, not the spatial quantities below.
   PlanarState<Scalar> plane;
 
   // Kinematics. Body i's frame in its parent's (body i−1, or the root link for i = 0).
@@ -127,6 +132,11 @@ struct DynamicsData {
   std::vector<Vector3<Scalar>> compositeH;  // kg·m
   std::vector<Matrix3<Scalar>> compositeJ;  // kg·m², about origin i
   MatrixX<Scalar> D;                        // joint-space mass matrix D(q)
+
+ private:
+  int n_;
+  mutable double tipMp_ = 0.0;  // kg, the payload tip_ holds (0: none yet)
+  mutable BodyConstants tip_;
 };
 
 }  // namespace payload

@@ -1,12 +1,11 @@
 #pragma once
 
-// Everything one thread needs to evaluate the dynamics of one model repeatedly without
-// allocating: the double DynamicsData, the Cholesky factor of D(q), scratch matrices and the
-// AD derivative engine. Build one per model and per thread; not shareable across threads.
-// The model's numbers are taken at construction (ChainConstants) and must not change while
-// the workspace lives: a workspace reuses D(q)'s factorisation and C + G when called again
-// with the same model object, gravity, q, q̇ and mp (bit for bit); for an edited model, build
-// a new workspace.
+// Everything one thread needs to evaluate the dynamics of one arm repeatedly without
+// allocating: the shared, immutable DynamicsModel and this thread's scratch (the double
+// DynamicsData, the Cholesky factor of D(q), scratch matrices and the AD derivative engine).
+// Build one per thread from the same DynamicsModel; a workspace is not shareable across
+// threads. It reuses D(q)'s factorisation and C + G when called again with the same q, q̇
+// and mp (bit for bit).
 
 #include "core/dynamics/DynamicsData.hpp"
 
@@ -20,8 +19,10 @@ const char* dynamicsKernelName(const RobotModel& model);
 
 class DynamicsWorkspace {
  public:
-  // Throws ModelError for an empty or inconsistent model, or more than kMaxChainJoints joints
-  // (core/base/InputLimits.hpp, where the loader refuses longer chains).
+  // Scratch for `model`, which the workspace shares.
+  explicit DynamicsWorkspace(std::shared_ptr<const DynamicsModel> model);
+  // The same with a DynamicsModel of its own (DynamicsModel::build): for one thread's use.
+  // Throws ModelError as DynamicsModel's constructor does.
   explicit DynamicsWorkspace(const RobotModel& model);
   ~DynamicsWorkspace();
   DynamicsWorkspace(DynamicsWorkspace&&) noexcept;
@@ -30,6 +31,8 @@ class DynamicsWorkspace {
   DynamicsWorkspace& operator=(const DynamicsWorkspace&) = delete;
 
   int dof() const;
+  const DynamicsModel& model() const;
+  const std::shared_ptr<const DynamicsModel>& sharedModel() const;
   // The double data of the last call (frames from the last kinematics, D from the last CRBA).
   DynamicsData<double>& data();
   const DynamicsData<double>& data() const;

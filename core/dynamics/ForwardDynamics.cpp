@@ -32,23 +32,23 @@ void ensureSize(Eigen::VectorXd& v, Eigen::Index n) {
 }
 
 // D(q) by CRBA and its Cholesky factor.
-void factorMassMatrix(const RobotModel& model, Impl& w, const Eigen::VectorXd& q, double mp) {
-  if (w.massKey.matches(model, q, nullptr, mp)) return;
-  w.massKey.model = nullptr;  // invalid until the factorisation succeeds
-  crba(model, w.data, q, mp);
+void factorMassMatrix(Impl& w, const Eigen::VectorXd& q, double mp) {
+  if (w.massKey.matches(q, nullptr, mp)) return;
+  w.massKey.valid = false;  // until the factorisation succeeds
+  crba(*w.model, w.data, q, mp);
   if (!w.llt.compute(w.data.D))
-    throw ModelError("dynamics: the mass matrix of model '" + model.name +
+    throw ModelError("dynamics: the mass matrix of model '" + w.model->name +
                      "' is not positive definite (a body without mass or inertia?)");
-  w.massKey.set(model, q, nullptr, mp);
+  w.massKey.set(q, nullptr, mp);
 }
 
 // C + G by RNEA at q̈ = 0.
-void computeBias(const RobotModel& model, Impl& w, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+void computeBias(Impl& w, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                  double mp) {
-  if (w.biasKey.matches(model, q, &qd, mp)) return;
-  rnea(model, w.data, q, qd, w.zero, mp);
+  if (w.biasKey.matches(q, &qd, mp)) return;
+  rnea(*w.model, w.data, q, qd, w.zero, mp);
   w.bias = w.data.tau;
-  w.biasKey.set(model, q, &qd, mp);
+  w.biasKey.set(q, &qd, mp);
 }
 
 // q̈ = D⁻¹ (U − C − G) (Eq. 5–6), after factorMassMatrix and computeBias.
@@ -63,9 +63,9 @@ void inverseMassMatrix(Impl& w, Eigen::MatrixXd& Z) {
 }
 
 // ∂q̈/∂[q; q̇] at fixed U = −D⁻¹ ∂τ/∂[q; q̇] at fixed q̈ (differentiate RNEA(q, q̇, q̈(q, q̇)) = U).
-void accelerationJacobian(const RobotModel& model, Impl& w, const Eigen::VectorXd& q,
+void accelerationJacobian(Impl& w, const Eigen::VectorXd& q,
                           const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, double mp) {
-  rneaJacobianReverse(model, w.data, w.adjoint, q, qd, qdd, mp, model.gravity, w.dtau_dX);
+  rneaJacobianReverse(*w.model, w.data, w.adjoint, q, qd, qdd, mp, w.model->gravity, w.dtau_dX);
   w.dqdd_dX = w.dtau_dX;
   w.llt.solveInPlace(w.dqdd_dX);
   w.dqdd_dX *= -1.0;
@@ -78,62 +78,62 @@ void checkStateSizes(const char* what, const Impl& w, const Eigen::VectorXd& q, 
 
 }  // namespace
 
-void massMatrix(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q, double mp,
+void massMatrix(DynamicsWorkspace& ws, const Eigen::VectorXd& q, double mp,
                 Eigen::MatrixXd& D) {
   Impl& w = ws.impl();
   requireSize(q, w.n, "massMatrix", "q");
-  crba(model, w.data, q, mp);
+  crba(*w.model, w.data, q, mp);
   ensureSize(D, w.n, w.n);
   D = w.data.D;
 }
 
-void biasForces(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void biasForces(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                 const Eigen::VectorXd& qd, double mp, Eigen::VectorXd& CG) {
   Impl& w = ws.impl();
   checkStateSizes("biasForces", w, q, qd);
-  computeBias(model, w, q, qd, mp);
+  computeBias(w, q, qd, mp);
   ensureSize(CG, w.n);
   CG = w.bias;
 }
 
-void inverseDynamics(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void inverseDynamics(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                      const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, double mp, Eigen::VectorXd& tau) {
   Impl& w = ws.impl();
   checkStateSizes("inverseDynamics", w, q, qd);
   requireSize(qdd, w.n, "inverseDynamics", "qdd");
-  rnea(model, w.data, q, qd, qdd, mp);
+  rnea(*w.model, w.data, q, qd, qdd, mp);
   ensureSize(tau, w.n);
   tau = w.data.tau;
 }
 
-void forwardDynamics(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void forwardDynamics(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                      const Eigen::VectorXd& qd, const Eigen::VectorXd& U, double mp, Eigen::VectorXd& qdd) {
   Impl& w = ws.impl();
   checkStateSizes("forwardDynamics", w, q, qd);
   requireSize(U, w.n, "forwardDynamics", "U");
-  factorMassMatrix(model, w, q, mp);
-  computeBias(model, w, q, qd, mp);
+  factorMassMatrix(w, q, mp);
+  computeBias(w, q, qd, mp);
   solveAcceleration(w, U, qdd);
 }
 
-void forwardDynamicsNZ(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void forwardDynamicsNZ(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                        const Eigen::VectorXd& qd, double mp, Eigen::VectorXd& N, Eigen::MatrixXd& Z) {
   Impl& w = ws.impl();
   checkStateSizes("forwardDynamicsNZ", w, q, qd);
-  factorMassMatrix(model, w, q, mp);
-  computeBias(model, w, q, qd, mp);
+  factorMassMatrix(w, q, mp);
+  computeBias(w, q, qd, mp);
   ensureSize(N, w.n);
   N = -w.bias;  // Eq. 6: N = −D⁻¹ (C + G)
   w.llt.solveInPlace(N);
   inverseMassMatrix(w, Z);  // Eq. 6: Z = D⁻¹
 }
 
-void solveMassMatrix(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q, double mp,
+void solveMassMatrix(DynamicsWorkspace& ws, const Eigen::VectorXd& q, double mp,
                      const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   Impl& w = ws.impl();
   requireSize(q, w.n, "solveMassMatrix", "q");
   requireSize(b, w.n, "solveMassMatrix", "b");
-  factorMassMatrix(model, w, q, mp);
+  factorMassMatrix(w, q, mp);
   x = b;  // sized n after the first call: no allocation
   w.llt.solveInPlace(x);
 }
@@ -145,18 +145,18 @@ void ForwardDynamicsDerivatives::resize(int n) {
   ensureSize(Z, n, n);
 }
 
-void forwardDynamicsDerivatives(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void forwardDynamicsDerivatives(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                                 const Eigen::VectorXd& qd, const Eigen::VectorXd& U, double mp,
                                 ForwardDynamicsDerivatives& out) {
   Impl& w = ws.impl();
   checkStateSizes("forwardDynamicsDerivatives", w, q, qd);
   requireSize(U, w.n, "forwardDynamicsDerivatives", "U");
   out.resize(w.n);
-  factorMassMatrix(model, w, q, mp);
-  computeBias(model, w, q, qd, mp);
+  factorMassMatrix(w, q, mp);
+  computeBias(w, q, qd, mp);
   solveAcceleration(w, U, out.qdd);
   inverseMassMatrix(w, out.Z);
-  accelerationJacobian(model, w, q, qd, out.qdd, mp);
+  accelerationJacobian(w, q, qd, out.qdd, mp);
   out.dqdd_dq = w.dqdd_dX.leftCols(w.n);
   out.dqdd_dqd = w.dqdd_dX.rightCols(w.n);
 }
@@ -171,7 +171,7 @@ void CostateTerms::resize(int n) {
   ensureSize(dZlambda_dq, n, n);
 }
 
-void costateTerms(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void costateTerms(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                   const Eigen::VectorXd& qd, const Eigen::VectorXd& U, const Eigen::VectorXd& lambda2,
                   double mp, CostateTerms& out, bool secondOrder) {
   Impl& w = ws.impl();
@@ -181,11 +181,11 @@ void costateTerms(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::V
   requireSize(lambda2, n, "costateTerms", "lambda2");
   out.resize(n);
 
-  factorMassMatrix(model, w, q, mp);
-  computeBias(model, w, q, qd, mp);
+  factorMassMatrix(w, q, mp);
+  computeBias(w, q, qd, mp);
   solveAcceleration(w, U, out.qdd);  // Eq. 5–6
   inverseMassMatrix(w, out.Z);
-  accelerationJacobian(model, w, q, qd, out.qdd, mp);
+  accelerationJacobian(w, q, qd, out.qdd, mp);
   out.dqdd_dq = w.dqdd_dX.leftCols(n);
   out.dqdd_dqd = w.dqdd_dX.rightCols(n);
   out.g.noalias() = w.dqdd_dX.transpose() * lambda2;  // Eq. 20: ∂(λ2ᵀ q̈)/∂X
@@ -196,8 +196,8 @@ void costateTerms(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::V
   w.mu = lambda2;
   w.llt.solveInPlace(w.mu);
   // ∂(D(q) μ)/∂X, with D(q) μ = RNEA(q, 0, μ) without gravity (its q̇ columns vanish).
-  rneaJacobianReverse(model, w.data, w.adjoint, q, w.zero, w.mu, mp, Eigen::Vector3d::Zero(), w.dDmu_dX);
-  w.engine->costateHessianReverse(model, q, qd, out.qdd, w.dqdd_dX, w.mu, mp, w.dDmu_dX, w.H);
+  rneaJacobianReverse(*w.model, w.data, w.adjoint, q, w.zero, w.mu, mp, Eigen::Vector3d::Zero(), w.dDmu_dX);
+  w.engine->costateHessianReverse(*w.model, q, qd, out.qdd, w.dqdd_dX, w.mu, mp, w.dDmu_dX, w.H);
   out.dg_dX = -w.H;
   // ∂(D⁻¹ λ2)/∂q = −D⁻¹ ∂(D(q) μ)/∂q.
   out.dZlambda_dq = w.dDmu_dX.leftCols(n);
@@ -205,7 +205,7 @@ void costateTerms(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::V
   out.dZlambda_dq *= -1.0;
 }
 
-void costateGradient(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void costateGradient(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                      const Eigen::VectorXd& qd, const Eigen::VectorXd& U, const Eigen::VectorXd& lambda2,
                      double mp, Eigen::VectorXd& qdd, Eigen::VectorXd& g) {
   Impl& w = ws.impl();
@@ -213,13 +213,13 @@ void costateGradient(const RobotModel& model, DynamicsWorkspace& ws, const Eigen
   checkStateSizes("costateGradient", w, q, qd);
   requireSize(U, n, "costateGradient", "U");
   requireSize(lambda2, n, "costateGradient", "lambda2");
-  factorMassMatrix(model, w, q, mp);
-  computeBias(model, w, q, qd, mp);
+  factorMassMatrix(w, q, mp);
+  computeBias(w, q, qd, mp);
   solveAcceleration(w, U, qdd);  // Eq. 5–6
   // Eq. 20: (∂q̈/∂X)ᵀ λ2 = −(∂τ/∂X)ᵀ μ at fixed q̈, μ = D⁻¹ λ2.
   w.mu = lambda2;
   w.llt.solveInPlace(w.mu);
-  rneaGradient(model, w.data, w.adjoint, q, qd, qdd, mp, model.gravity, w.mu, g);
+  rneaGradient(*w.model, w.data, w.adjoint, q, qd, qdd, mp, w.model->gravity, w.mu, g);
   g *= -1.0;
 }
 

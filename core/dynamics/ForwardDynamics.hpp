@@ -15,25 +15,25 @@
 namespace payload {
 
 // D(q), n×n.
-void massMatrix(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q, double mp,
+void massMatrix(DynamicsWorkspace& ws, const Eigen::VectorXd& q, double mp,
                 Eigen::MatrixXd& D);
 // C(q, q̇) + G(q), N·m.
-void biasForces(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void biasForces(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                 const Eigen::VectorXd& qd, double mp, Eigen::VectorXd& CG);
 // τ = D q̈ + C + G by RNEA, N·m.
-void inverseDynamics(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void inverseDynamics(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                      const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, double mp, Eigen::VectorXd& tau);
 
 // q̈ = D⁻¹ (U − C − G) (Eq. 5–6), rad/s².
-void forwardDynamics(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void forwardDynamics(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                      const Eigen::VectorXd& qd, const Eigen::VectorXd& U, double mp, Eigen::VectorXd& qdd);
 // N(X1, X2) = −D⁻¹ (C + G) and Z(X1) = D⁻¹ (Eq. 6).
-void forwardDynamicsNZ(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void forwardDynamicsNZ(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                        const Eigen::VectorXd& qd, double mp, Eigen::VectorXd& N, Eigen::MatrixXd& Z);
 
 // x = D(q)⁻¹ b, e.g. Z λ2 of Eq. 21 (Z = D⁻¹) without forming Z. D(q) is factored once and
 // reused by the next call at the same q and mp.
-void solveMassMatrix(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q, double mp,
+void solveMassMatrix(DynamicsWorkspace& ws, const Eigen::VectorXd& q, double mp,
                      const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
 struct ForwardDynamicsDerivatives {
@@ -43,7 +43,7 @@ struct ForwardDynamicsDerivatives {
   Eigen::MatrixXd Z;         // ∂q̈/∂U = D⁻¹ (n×n)
   void resize(int n);
 };
-void forwardDynamicsDerivatives(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void forwardDynamicsDerivatives(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                                 const Eigen::VectorXd& qd, const Eigen::VectorXd& U, double mp,
                                 ForwardDynamicsDerivatives& out);
 
@@ -65,14 +65,14 @@ struct CostateTerms {
 // Fills every member of `out`; with secondOrder = false only qdd, dqdd_dq, dqdd_dqd, Z and g
 // (dg_dX and dZlambda_dq are left as they were). Throws std::invalid_argument on wrong
 // vector sizes and ModelError when D(q) is not positive definite.
-void costateTerms(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void costateTerms(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                   const Eigen::VectorXd& qd, const Eigen::VectorXd& U, const Eigen::VectorXd& lambda2,
                   double mp, CostateTerms& out, bool secondOrder = true);
 
 // Only q̈ and g = (∂q̈/∂X)ᵀ λ2 (2n), what the state and costate equations need when no
 // Jacobian is asked for: g by one reverse sweep (RneaAdjoint.hpp) instead of forward-mode
 // AD. The same numbers as costateTerms' qdd and g, to round-off.
-void costateGradient(const RobotModel& model, DynamicsWorkspace& ws, const Eigen::VectorXd& q,
+void costateGradient(DynamicsWorkspace& ws, const Eigen::VectorXd& q,
                      const Eigen::VectorXd& qd, const Eigen::VectorXd& U, const Eigen::VectorXd& lambda2,
                      double mp, Eigen::VectorXd& qdd, Eigen::VectorXd& g);
 

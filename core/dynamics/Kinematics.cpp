@@ -2,7 +2,7 @@
 
 namespace payload {
 
-template void forwardKinematics<double>(const RobotModel&, DynamicsData<double>&, const Eigen::VectorXd&);
+template void forwardKinematics<double>(const DynamicsModel&, DynamicsData<double>&, const Eigen::VectorXd&);
 
 Eigen::Isometry3d bodyFrame(const DynamicsData<double>& data, int i) {
   if (i < 0 || i >= data.dof()) throw std::invalid_argument("bodyFrame: body index out of range");
@@ -12,15 +12,15 @@ Eigen::Isometry3d bodyFrame(const DynamicsData<double>& data, int i) {
   return T;
 }
 
-void payloadJacobian(const RobotModel& model, DynamicsData<double>& data, const Eigen::VectorXd& q,
+void payloadJacobian(const DynamicsModel& model, DynamicsData<double>& data, const Eigen::VectorXd& q,
                      Eigen::Matrix3Xd& J) {
   const int n = data.dof();
   if (J.cols() != n) throw std::invalid_argument("payloadJacobian: J must be 3×n");
   forwardKinematics(model, data, q);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const Eigen::Vector3d axisWorld = data.Rworld[k] * data.chain.joints[k].axis;
-    if (data.chain.joints[k].prismatic)
+    const Eigen::Vector3d axisWorld = data.Rworld[k] * model.chain.joints[k].axis;
+    if (model.chain.joints[k].prismatic)
       J.col(i) = axisWorld;
     else
       J.col(i) = axisWorld.cross(data.payloadPosition - data.pworld[k]);

@@ -12,17 +12,17 @@ namespace payload {
 // Fills data.Rrel/prel (parent ← body i), data.Rworld/pworld (world ← body i) and
 // data.payloadPosition (m, world). q: rad or m.
 template <class Scalar>
-void forwardKinematics(const RobotModel& model, DynamicsData<Scalar>& data, const VectorX<Scalar>& q);
+void forwardKinematics(const DynamicsModel& model, DynamicsData<Scalar>& data, const VectorX<Scalar>& q);
 
 // Body i's frame in the world after forwardKinematics.
 Eigen::Isometry3d bodyFrame(const DynamicsData<double>& data, int i);
 
 // Linear-velocity Jacobian of the payload point, world frame (3×n): ṗ = J q̇. Runs
 // forwardKinematics itself. J must be 3×n already (it is not resized).
-void payloadJacobian(const RobotModel& model, DynamicsData<double>& data, const Eigen::VectorXd& q,
+void payloadJacobian(const DynamicsModel& model, DynamicsData<double>& data, const Eigen::VectorXd& q,
                      Eigen::Matrix3Xd& J);
 
-extern template void forwardKinematics<double>(const RobotModel&, DynamicsData<double>&,
+extern template void forwardKinematics<double>(const DynamicsModel&, DynamicsData<double>&,
                                                const Eigen::VectorXd&);
 
 }  // namespace payload

@@ -10,10 +10,10 @@
 namespace payload {
 
 template <class Scalar>
-void forwardKinematics(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX<Scalar>& q) {
+void forwardKinematics(const DynamicsModel& model, DynamicsData<Scalar>& data, const VectorX<Scalar>& q) {
   const int n = data.dof();
   if (q.size() != n) throw std::invalid_argument("forwardKinematics: q has the wrong size");
-  spatial::jointTransforms(data, q);
+  spatial::jointTransforms(model.chain, data, q);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (i == 0) {
@@ -25,7 +25,7 @@ void forwardKinematics(const RobotModel& /*model*/, DynamicsData<Scalar>& data, 
     }
   }
   const auto tip = static_cast<std::size_t>(n - 1);
-  data.payloadPosition = data.pworld[tip] + spatial::mulVC(data.Rworld[tip], data.chain.payloadOffset);
+  data.payloadPosition = data.pworld[tip] + spatial::mulVC(data.Rworld[tip], model.chain.payloadOffset);
 }
 
 }  // namespace payload

@@ -22,7 +22,7 @@ using V2 = Vector2<S>;
 // cos and sin of σ_i q_i into data.plane; for double skipped when they are already q's (as
 // spatial::jointTransforms).
 template <class S>
-inline void jointAngles(DynamicsData<S>& data, const VectorX<S>& q) {
+inline void jointAngles(const DynamicsModel& model, DynamicsData<S>& data, const VectorX<S>& q) {
   using std::cos;
   using std::sin;
   PlanarState<S>& st = data.plane;
@@ -31,7 +31,7 @@ inline void jointAngles(DynamicsData<S>& data, const VectorX<S>& q) {
   }
   for (int i = 0; i < data.dof(); ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const S theta = q(i) * data.planar->joints[k].sigma;
+    const S theta = q(i) * model.planar->joints[k].sigma;
     st.c[k] = cos(theta);
     st.s[k] = sin(theta);
   }
@@ -41,12 +41,12 @@ inline void jointAngles(DynamicsData<S>& data, const VectorX<S>& q) {
 // τ = RNEA(q, q̇, q̈) for the planar chain; the same recursion as Rnea.hxx in the plane.
 // N > 0: the number of joints fixed at compile time (the loops unroll); N = 0: any.
 template <int N, class S>
-void rneaSized(DynamicsData<S>& data, const VectorX<S>& q, const VectorX<S>& qd, const VectorX<S>& qdd, double mp,
+void rneaSized(const DynamicsModel& model, DynamicsData<S>& data, const VectorX<S>& q, const VectorX<S>& qd, const VectorX<S>& qdd, double mp,
                const Eigen::Vector3d& gravity) {
-  const PlanarChain& pc = *data.planar;
+  const PlanarChain& pc = *model.planar;
   PlanarState<S>& st = data.plane;
   const int n = N > 0 ? N : data.dof();
-  jointAngles(data, q);
+  jointAngles(model, data, q);
   const Eigen::Vector2d g = pc.toPlane(gravity);  // m/s²
   // Forward pass. Gravity enters as an upward acceleration of the root.
   S wPrev(0.0), alPrev(0.0);                     // rad/s, rad/s²
@@ -95,11 +95,11 @@ void rneaSized(DynamicsData<S>& data, const VectorX<S>& q, const VectorX<S>& qd,
 // D(q) by composite bodies (Crba.hxx in the plane): composite i has mass M, first moment H
 // and moment of inertia J about origin i.
 template <int N, class S>
-void crbaSized(DynamicsData<S>& data, const VectorX<S>& q, double mp) {
-  const PlanarChain& pc = *data.planar;
+void crbaSized(const DynamicsModel& model, DynamicsData<S>& data, const VectorX<S>& q, double mp) {
+  const PlanarChain& pc = *model.planar;
   PlanarState<S>& st = data.plane;
   const int n = N > 0 ? N : data.dof();
-  jointAngles(data, q);
+  jointAngles(model, data, q);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const PlanarBody b = pc.body(i, mp);
@@ -144,7 +144,7 @@ void crbaSized(DynamicsData<S>& data, const VectorX<S>& q, double mp) {
 
 // The payload the sweeps after one rnea pass use (they form the bodies as they go: a few flops).
 template <class S>
-void prepare(const DynamicsData<S>& /*data*/, RneaAdjointScratch<S>& adj, double mp) {
+void prepare(const DynamicsModel& /*model*/, const DynamicsData<S>& /*data*/, RneaAdjointScratch<S>& adj, double mp) {
   adj.planarMp = mp;
 }
 
@@ -152,8 +152,8 @@ void prepare(const DynamicsData<S>& /*data*/, RneaAdjointScratch<S>& adj, double
 // ∂ψ/∂q_i, grad(n + i) = ∂ψ/∂q̇_i of ψ = μᵀτ at fixed q̈, after rnea and prepare.
 // x̄ = ∂ψ/∂x; θ̄_i collects joint i's angle: ∂(Rot v)/∂θ = perp(Rot v), ∂(Rotᵀ v)/∂θ = −perp(Rotᵀ v).
 template <int N, class S, class Mu, class Grad>
-void sweepSized(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu, Grad&& grad) {
-  const PlanarChain& pc = *data.planar;
+void sweepSized(const DynamicsModel& model, const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu, Grad&& grad) {
+  const PlanarChain& pc = *model.planar;
   const PlanarState<S>& st = data.plane;
   const int n = N > 0 ? N : data.dof();
   // 1. The backward pass reversed (root to tip): τ_i = σ N_i; f_i = Rot F_i enters F_{i−1}
@@ -211,30 +211,30 @@ void sweepSized(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const M
 
 // The entry points: two and three joints (the usual planar arms) at compile-time sizes.
 template <class S>
-void rnea(DynamicsData<S>& data, const VectorX<S>& q, const VectorX<S>& qd, const VectorX<S>& qdd, double mp,
+void rnea(const DynamicsModel& model, DynamicsData<S>& data, const VectorX<S>& q, const VectorX<S>& qd, const VectorX<S>& qdd, double mp,
           const Eigen::Vector3d& gravity) {
   switch (data.dof()) {
-    case 2: return rneaSized<2>(data, q, qd, qdd, mp, gravity);
-    case 3: return rneaSized<3>(data, q, qd, qdd, mp, gravity);
-    default: return rneaSized<0>(data, q, qd, qdd, mp, gravity);
+    case 2: return rneaSized<2>(model, data, q, qd, qdd, mp, gravity);
+    case 3: return rneaSized<3>(model, data, q, qd, qdd, mp, gravity);
+    default: return rneaSized<0>(model, data, q, qd, qdd, mp, gravity);
   }
 }
 
 template <class S>
-void crba(DynamicsData<S>& data, const VectorX<S>& q, double mp) {
+void crba(const DynamicsModel& model, DynamicsData<S>& data, const VectorX<S>& q, double mp) {
   switch (data.dof()) {
-    case 2: return crbaSized<2>(data, q, mp);
-    case 3: return crbaSized<3>(data, q, mp);
-    default: return crbaSized<0>(data, q, mp);
+    case 2: return crbaSized<2>(model, data, q, mp);
+    case 3: return crbaSized<3>(model, data, q, mp);
+    default: return crbaSized<0>(model, data, q, mp);
   }
 }
 
 template <class S, class Mu, class Grad>
-void sweep(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu, Grad&& grad) {
+void sweep(const DynamicsModel& model, const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu, Grad&& grad) {
   switch (data.dof()) {
-    case 2: return sweepSized<2>(data, adj, mu, std::forward<Grad>(grad));
-    case 3: return sweepSized<3>(data, adj, mu, std::forward<Grad>(grad));
-    default: return sweepSized<0>(data, adj, mu, std::forward<Grad>(grad));
+    case 2: return sweepSized<2>(model, data, adj, mu, std::forward<Grad>(grad));
+    case 3: return sweepSized<3>(model, data, adj, mu, std::forward<Grad>(grad));
+    default: return sweepSized<0>(model, data, adj, mu, std::forward<Grad>(grad));
   }
 }
 

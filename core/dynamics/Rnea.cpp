@@ -2,7 +2,7 @@
 
 namespace payload {
 
-template void rnea<double>(const RobotModel&, DynamicsData<double>&, const Eigen::VectorXd&,
+template void rnea<double>(const DynamicsModel&, DynamicsData<double>&, const Eigen::VectorXd&,
                            const Eigen::VectorXd&, const Eigen::VectorXd&, double, const Eigen::Vector3d&);
 
 }  // namespace payload

@@ -12,17 +12,17 @@ namespace payload {
 // per-body velocities, accelerations, forces and moments (body frames); for a planar chain
 // (DynamicsData::planar) their in-plane counterparts in data.plane instead.
 template <class Scalar>
-void rnea(const RobotModel& model, DynamicsData<Scalar>& data, const VectorX<Scalar>& q,
+void rnea(const DynamicsModel& model, DynamicsData<Scalar>& data, const VectorX<Scalar>& q,
           const VectorX<Scalar>& qd, const VectorX<Scalar>& qdd, double mp, const Eigen::Vector3d& gravity);
 
 // Same, under model.gravity.
 template <class Scalar>
-void rnea(const RobotModel& model, DynamicsData<Scalar>& data, const VectorX<Scalar>& q,
+void rnea(const DynamicsModel& model, DynamicsData<Scalar>& data, const VectorX<Scalar>& q,
           const VectorX<Scalar>& qd, const VectorX<Scalar>& qdd, double mp) {
   rnea(model, data, q, qd, qdd, mp, model.gravity);
 }
 
-extern template void rnea<double>(const RobotModel&, DynamicsData<double>&, const Eigen::VectorXd&,
+extern template void rnea<double>(const DynamicsModel&, DynamicsData<double>&, const Eigen::VectorXd&,
                                   const Eigen::VectorXd&, const Eigen::VectorXd&, double,
                                   const Eigen::Vector3d&);
 

@@ -11,15 +11,15 @@
 namespace payload {
 
 template <class Scalar>
-void rnea(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX<Scalar>& q,
+void rnea(const DynamicsModel& model, DynamicsData<Scalar>& data, const VectorX<Scalar>& q,
           const VectorX<Scalar>& qd, const VectorX<Scalar>& qdd, double mp, const Eigen::Vector3d& gravity) {
   using namespace spatial;
   using V3 = Vector3<Scalar>;
   const int n = data.dof();
   if (q.size() != n || qd.size() != n || qdd.size() != n)
     throw std::invalid_argument("rnea: q, qd and qdd must have one entry per joint");
-  if (data.planar) {
-    planar::rnea(data, q, qd, qdd, mp, gravity);
+  if (model.planar) {
+    planar::rnea(model, data, q, qd, qdd, mp, gravity);
     return;
   }
 
@@ -27,10 +27,10 @@ void rnea(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX
   // acceleration of the root (m/s²).
   V3 wPrev = V3::Zero(), alPrev = V3::Zero();
   V3 aPrev(Scalar(-gravity.x()), Scalar(-gravity.y()), Scalar(-gravity.z()));
-  jointTransforms(data, q);
+  jointTransforms(model.chain, data, q);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const JointConstants& jc = data.chain.joints[k];
+    const JointConstants& jc = model.chain.joints[k];
     const Matrix3<Scalar>& R = data.Rrel[k];
     const V3& p = data.prel[k];
     // Acceleration of this body's origin as a point of the parent, parent frame.
@@ -52,7 +52,7 @@ void rnea(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX
     data.accel[k] = a;
     // Newton–Euler about the body origin: F = m a + α × h + ω × (ω × h),
     // N = Io α + ω × (Io ω) + h × a.
-    const BodyConstants b = data.chain.body(i, mp);
+    const BodyConstants b = data.body(model.chain, i, mp);
     data.force[k] = scale(a, b.m) + crossVC(al, b.h) + cross(w, crossVC(w, b.h));
     data.moment[k] = mulCV(b.Io, al) + cross(w, mulCV(b.Io, w)) + crossCV(b.h, a);
     wPrev = w;
@@ -63,7 +63,7 @@ void rnea(const RobotModel& /*model*/, DynamicsData<Scalar>& data, const VectorX
   // Backward pass: what each joint transmits to its body, projected on the joint axis.
   for (int i = n - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
-    const JointConstants& jc = data.chain.joints[k];
+    const JointConstants& jc = model.chain.joints[k];
     data.tau(i) = jc.prismatic ? dot(jc.axis, data.force[k]) : dot(jc.axis, data.moment[k]);
     if (jc.armature != 0.0) data.tau(i) += jc.armature * qdd(i);  // rotor inertia
     if (i > 0) {

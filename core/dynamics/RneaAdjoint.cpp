@@ -21,7 +21,7 @@ void checkSizes(const DynamicsData<double>& data, const RneaAdjointData& adj, co
 
 }  // namespace
 
-double rneaGradient(const RobotModel& model, DynamicsData<double>& data, RneaAdjointData& adj,
+double rneaGradient(const DynamicsModel& model, DynamicsData<double>& data, RneaAdjointData& adj,
                     const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                     double mp, const Eigen::Vector3d& gravity, const Eigen::VectorXd& mu,
                     Eigen::VectorXd& grad) {
@@ -30,24 +30,24 @@ double rneaGradient(const RobotModel& model, DynamicsData<double>& data, RneaAdj
   if (mu.size() != n) throw std::invalid_argument("rneaGradient: mu must have one entry per joint");
   rnea<double>(model, data, q, qd, qdd, mp, gravity);
   if (grad.size() != 2 * n) grad.resize(2 * n);
-  adjoint::prepare(data, adj, qd, mp, gravity);
-  adjoint::sweep(data, adj, mu, grad);
+  adjoint::prepare(model, data, adj, qd, mp, gravity);
+  adjoint::sweep(model, data, adj, mu, grad);
   return mu.dot(data.tau);
 }
 
-void rneaJacobianReverse(const RobotModel& model, DynamicsData<double>& data, RneaAdjointData& adj,
+void rneaJacobianReverse(const DynamicsModel& model, DynamicsData<double>& data, RneaAdjointData& adj,
                          const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                          double mp, const Eigen::Vector3d& gravity, Eigen::MatrixXd& dtau_dX) {
   checkSizes(data, adj, q, qd, qdd);
   const int n = data.dof();
   rnea<double>(model, data, q, qd, qdd, mp, gravity);
   if (dtau_dX.rows() != n || dtau_dX.cols() != 2 * n) dtau_dX.resize(n, 2 * n);
-  adjoint::prepare(data, adj, qd, mp, gravity);
+  adjoint::prepare(model, data, adj, qd, mp, gravity);
   Eigen::VectorXd& unit = adj.unit;
   for (int i = 0; i < n; ++i) {
     unit.setZero();
     unit(i) = 1.0;  // row i: the gradient of τ_i
-    adjoint::sweep(data, adj, unit, dtau_dX.row(i).transpose());
+    adjoint::sweep(model, data, adj, unit, dtau_dX.row(i).transpose());
   }
 }
 

@@ -54,14 +54,14 @@ using RneaAdjointData = RneaAdjointScratch<double>;
 
 // grad (2n) = [∂ψ/∂q; ∂ψ/∂q̇], ψ = μᵀ τ for the chain with payload mp (kg) under `gravity`
 // (m/s², world); returns ψ. Runs rnea on `data` first (its quantities are the sweep's).
-double rneaGradient(const RobotModel& model, DynamicsData<double>& data, RneaAdjointData& adjoint,
+double rneaGradient(const DynamicsModel& model, DynamicsData<double>& data, RneaAdjointData& adjoint,
                     const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                     double mp, const Eigen::Vector3d& gravity, const Eigen::VectorXd& mu,
                     Eigen::VectorXd& grad);
 
 // The whole ∂τ/∂[q; q̇] (n × 2n) at fixed q̈: one RNEA pass, then one reverse sweep per row
 // (row i is the gradient of τ_i). The same numbers as forward-mode AD, to round-off.
-void rneaJacobianReverse(const RobotModel& model, DynamicsData<double>& data, RneaAdjointData& adjoint,
+void rneaJacobianReverse(const DynamicsModel& model, DynamicsData<double>& data, RneaAdjointData& adjoint,
                          const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                          double mp, const Eigen::Vector3d& gravity, Eigen::MatrixXd& dtau_dX);
 

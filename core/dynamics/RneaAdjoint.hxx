@@ -49,18 +49,18 @@ inline S frobenius(const Matrix3<S>& A, const Matrix3<S>& B) {
 // joint transforms, sin q and cos q included, are at q; for a planar chain only the payload,
 // Planar.hxx).
 template <class S>
-void prepare(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const VectorX<S>& qd, double mp,
+void prepare(const DynamicsModel& model, const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const VectorX<S>& qd, double mp,
              const Eigen::Vector3d& gravity) {
   using V3 = Vector3<S>;
-  if (data.planar) {
-    planar::prepare(data, adj, mp);
+  if (model.planar) {
+    planar::prepare(model, data, adj, mp);
     return;
   }
   const int n = data.dof();
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const JointConstants& jc = data.chain.joints[k];
-    const BodyConstants& b = adj.body[k] = data.chain.body(i, mp);
+    const JointConstants& jc = model.chain.joints[k];
+    const BodyConstants& b = adj.body[k] = data.body(model.chain, i, mp);
     const V3& w = data.omega[k];
     adj.wCrossH[k] = crossVC(w, b.h);
     adj.IoW[k] = mulCV(b.Io, w);
@@ -86,14 +86,14 @@ void prepare(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Vect
 // The reverse sweep for one μ (constant), after rnea and prepare at (q, q̇, q̈); writes
 // grad (2n): grad(i) = ∂ψ/∂q_i, grad(n + i) = ∂ψ/∂q̇_i.
 template <class S, class Mu, class Grad>
-void sweep(const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu, Grad&& grad) {
+void sweep(const DynamicsModel& model, const DynamicsData<S>& data, RneaAdjointScratch<S>& adj, const Mu& mu, Grad&& grad) {
   using V3 = Vector3<S>;
-  if (data.planar) {
-    planar::sweep(data, adj, mu, std::forward<Grad>(grad));
+  if (model.planar) {
+    planar::sweep(model, data, adj, mu, std::forward<Grad>(grad));
     return;
   }
   const int n = data.dof();
-  const auto& joints = data.chain.joints;
+  const auto& joints = model.chain.joints;
 
   // 1. The backward pass reversed (root to tip): τ_i = axis·N_i (revolute) or axis·F_i
   //    (prismatic), then F_{i−1} += R_i F_i and N_{i−1} += R_i N_i + p_i × (R_i F_i), with

@@ -110,15 +110,15 @@ inline void jointTransform(const JointConstants& jc, const S& q, Matrix3<S>& R, 
 // Every joint's transform at q into data.Rrel, data.prel, data.sinq and data.cosq. For double, skipped when
 // they already hold q's (q compared with ==, so the values are those a fresh evaluation gives, but for the
 // sign of a zero: −0.0 == +0.0); an AD scalar's q carries derivatives, and is always evaluated afresh.
-// The key covers q only: data.chain must not change after construction (DynamicsData.hpp).
+// The key covers q only: a DynamicsData serves one DynamicsModel, which never changes (DynamicsData.hpp).
 template <class S>
-inline void jointTransforms(DynamicsData<S>& data, const VectorX<S>& q) {
+inline void jointTransforms(const ChainConstants& chain, DynamicsData<S>& data, const VectorX<S>& q) {
   if constexpr (std::is_same_v<S, double>) {
     if (data.transformsAt.size() == q.size() && data.transformsAt == q) return;
   }
   for (int i = 0; i < data.dof(); ++i) {
     const auto k = static_cast<std::size_t>(i);
-    jointTransform(data.chain.joints[k], q(i), data.Rrel[k], data.prel[k], data.sinq[k], data.cosq[k]);
+    jointTransform(chain.joints[k], q(i), data.Rrel[k], data.prel[k], data.sinq[k], data.cosq[k]);
   }
   if constexpr (std::is_same_v<S, double>) data.transformsAt = q;
 }

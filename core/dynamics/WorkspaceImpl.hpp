@@ -8,13 +8,16 @@
 #include "core/dynamics/SmallCholesky.hpp"
 
 #include <cmath>
+#include <memory>
+#include <utility>
 
 namespace payload {
 
 struct DynamicsWorkspace::Impl {
-  explicit Impl(const RobotModel& model)
-      : n(model.dof()),
-        data(model),
+  explicit Impl(std::shared_ptr<const DynamicsModel> shared)
+      : model(std::move(shared)),
+        n(model->dof()),
+        data(*model),
         llt(n),
         bias(n),
         zero(Eigen::VectorXd::Zero(n)),
@@ -24,7 +27,7 @@ struct DynamicsWorkspace::Impl {
         dqdd_dX(n, 2 * n),
         dDmu_dX(n, 2 * n),
         H(2 * n, 2 * n),
-        engine(DerivativeEngine::create(model)),
+        engine(DerivativeEngine::create(*model)),
         adjoint(n) {
     for (Key* key : {&massKey, &biasKey}) {
       key->q.resize(n);
@@ -32,6 +35,7 @@ struct DynamicsWorkspace::Impl {
     }
   }
 
+  std::shared_ptr<const DynamicsModel> model;  // shared, never changed
   int n;
   DynamicsData<double> data;
   SmallCholesky llt;  // of D(q)
@@ -46,22 +50,19 @@ struct DynamicsWorkspace::Impl {
   std::unique_ptr<DerivativeEngine> engine;
   RneaAdjointData adjoint;  // scratch of costateGradient's reverse sweep
 
-  // The arguments llt and bias were last computed for: a call with the same model, q, q̇
-  // and mp (bit for bit) reuses them, so a control law followed by the costate terms at
-  // the same state factors D(q) once.
+  // The arguments llt and bias were last computed for: a call with the same q, q̇ and mp
+  // (bit for bit) reuses them, so a control law followed by the costate terms at the same
+  // state factors D(q) once. (The model and its gravity never change.)
   struct Key {
-    const RobotModel* model = nullptr;
-    Eigen::Vector3d gravity = Eigen::Vector3d::Constant(std::nan(""));
+    bool valid = false;
     Eigen::VectorXd q, qd;
     double mp = std::nan("");
-    bool matches(const RobotModel& m, const Eigen::VectorXd& q_, const Eigen::VectorXd* qd_, double mp_) const {
-      if (model != &m || !(mp == mp_) || q.size() != q_.size() || !equal(q, q_)) return false;
-      if (qd_ && (qd.size() != qd_->size() || !equal(qd, *qd_))) return false;
-      return gravity.x() == m.gravity.x() && gravity.y() == m.gravity.y() && gravity.z() == m.gravity.z();
+    bool matches(const Eigen::VectorXd& q_, const Eigen::VectorXd* qd_, double mp_) const {
+      if (!valid || !(mp == mp_) || q.size() != q_.size() || !equal(q, q_)) return false;
+      return !qd_ || (qd.size() == qd_->size() && equal(qd, *qd_));
     }
-    void set(const RobotModel& m, const Eigen::VectorXd& q_, const Eigen::VectorXd* qd_, double mp_) {
-      model = &m;
-      gravity = m.gravity;
+    void set(const Eigen::VectorXd& q_, const Eigen::VectorXd* qd_, double mp_) {
+      valid = true;
       q = q_;  // sized n at construction: no allocation
       if (qd_) qd = *qd_;
       mp = mp_;

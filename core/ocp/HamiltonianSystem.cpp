@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <utility>
 
 namespace payload {
 
@@ -29,10 +30,22 @@ inline void weigh(const Eigen::MatrixXd& W, bool diagonal, const Eigen::VectorXd
   }
 }
 
+// The arm of `problem` as the dynamics read it, under the problem's scaled gravity.
+std::shared_ptr<const DynamicsModel> dynamicsModelOf(const OptimalControlProblem& problem) {
+  if (problem.gravityScale == 1.0) return DynamicsModel::build(*problem.model);
+  RobotModel scaled = *problem.model;
+  scaled.gravity *= problem.gravityScale;
+  return DynamicsModel::build(scaled);
+}
+
 }  // namespace
 
 HamiltonianSystem::HamiltonianSystem(const OptimalControlProblem& problem)
-    : problem_(problem), n_(problem.dof()) {
+    : HamiltonianSystem(problem, dynamicsModelOf(problem)) {}
+
+HamiltonianSystem::HamiltonianSystem(const OptimalControlProblem& problem,
+                                     std::shared_ptr<const DynamicsModel> dynamics)
+    : problem_(problem), dynamics_(std::move(dynamics)), n_(problem.dof()) {
   rho_ = problem_.R.diagonal().maxCoeff();
   if (!(rho_ > 0.0)) rho_ = 1.0;
   W1s_ = problem_.W1 / rho_;
@@ -45,13 +58,7 @@ HamiltonianSystem::HamiltonianSystem(const OptimalControlProblem& problem)
   K1_ = problem_.K1();
   K2_ = problem_.K2();
   effort_ = effortBound(problem_) * problem_.torqueScale;  // loosened with the motors in a continuation
-  model_ = problem_.model;
-  if (problem_.gravityScale != 1.0) {
-    auto scaled = std::make_shared<RobotModel>(*problem_.model);
-    scaled->gravity *= problem_.gravityScale;
-    model_ = scaled;
-  }
-  workspace_ = std::make_unique<DynamicsWorkspace>(*model_);
+  workspace_ = std::make_unique<DynamicsWorkspace>(dynamics_);
   terms_ = std::make_unique<CostateTerms>(n_);
   for (Eigen::VectorXd* v : {&q_, &qd_, &nu1_, &nu2_, &a_, &U_, &Uplus_, &Uminus_, &Zn_, &dHdU_})
     v->resize(n_);
@@ -64,7 +71,7 @@ HamiltonianSystem::HamiltonianSystem(const OptimalControlProblem& problem)
 HamiltonianSystem::~HamiltonianSystem() = default;
 
 std::unique_ptr<bvp::BvpProblem> HamiltonianSystem::clone() const {
-  return std::make_unique<HamiltonianSystem>(problem_);
+  return std::make_unique<HamiltonianSystem>(problem_, dynamics_);
 }
 
 void HamiltonianSystem::computeControl(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
@@ -84,7 +91,7 @@ void HamiltonianSystem::computeControl(const Eigen::VectorXd& q, const Eigen::Ve
   }
   // Eq. 21/23: the unconstrained minimiser −R⁻¹ Zᵀ λ2 (Z = D⁻¹ symmetric), clipped to the
   // bounds; Z λ2 by one solve with D's factor, which the costate terms then reuse.
-  solveMassMatrix(*model_, *workspace_, q, problem_.mp, nu2, Zn_);
+  solveMassMatrix(*workspace_, q, problem_.mp, nu2, Zn_);
   weigh(RsInverse_, RsDiagonal_, Zn_, a_.data());
   for (int i = 0; i < n_; ++i) a_(i) = -a_(i);
   for (int i = 0; i < n_; ++i) {
@@ -115,10 +122,10 @@ void HamiltonianSystem::evaluate(double, const Eigen::VectorXd& y, Eigen::Vector
   computeControl(q_, qd_, nu2_);
   CostateTerms& c = *terms_;
   if (J) {
-    costateTerms(*model_, *workspace_, q_, qd_, U_, nu2_, problem_.mp, c, true);
+    costateTerms(*workspace_, q_, qd_, U_, nu2_, problem_.mp, c, true);
   } else {
     // No Jacobian asked for: q̈ and the Eq. 20 gradient only, by one reverse sweep.
-    costateGradient(*model_, *workspace_, q_, qd_, U_, nu2_, problem_.mp, c.qdd, c.g);
+    costateGradient(*workspace_, q_, qd_, U_, nu2_, problem_.mp, c.qdd, c.g);
   }
 
   // Eq. 19: Ẋ1 = X2, Ẋ2 = N + Z U.
@@ -244,14 +251,14 @@ double HamiltonianSystem::hamiltonian(const Eigen::VectorXd& y) {
   nu2_ = y.segment(3 * n, n);
   computeControl(q_, qd_, nu2_);
   Eigen::VectorXd qdd(n);
-  forwardDynamics(*model_, *workspace_, q_, qd_, U_, problem_.mp, qdd);
+  forwardDynamics(*workspace_, q_, qd_, U_, problem_.mp, qdd);
   // Eq. 12: H = L + λᵀ F, in scaled units, times ρ.
   const double L = 0.5 * q_.dot(W1s_ * q_) + 0.5 * qd_.dot(W2s_ * qd_) + 0.5 * U_.dot(Rs_ * U_);
   return rho_ * (L + nu1_.dot(qd_) + nu2_.dot(qdd));
 }
 
 Eigen::Vector3d HamiltonianSystem::payloadPosition(const Eigen::VectorXd& q) {
-  forwardKinematics(*model_, workspace_->data(), q);
+  forwardKinematics(*dynamics_, workspace_->data(), q);
   return workspace_->data().payloadPosition;
 }
 

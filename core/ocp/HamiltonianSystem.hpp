@@ -17,6 +17,7 @@ namespace payload {
 
 class DynamicsWorkspace;
 struct CostateTerms;
+struct DynamicsModel;
 
 // The control at one state/costate: Eq. 23/33 with the bounds of Eq. 24.
 struct ControlValue {
@@ -30,6 +31,8 @@ struct ControlValue {
 class HamiltonianSystem : public bvp::BvpProblem {
  public:
   explicit HamiltonianSystem(const OptimalControlProblem& problem);
+  // The same on a DynamicsModel already built for problem.model (gravity × gravityScale).
+  HamiltonianSystem(const OptimalControlProblem& problem, std::shared_ptr<const DynamicsModel> dynamics);
   ~HamiltonianSystem() override;
 
   int dimension() const override { return 4 * n_; }
@@ -39,7 +42,8 @@ class HamiltonianSystem : public bvp::BvpProblem {
   void boundary(const Eigen::VectorXd& ya, const Eigen::VectorXd& yb, Eigen::VectorXd& g,
                 Eigen::MatrixXd* dg_dya, Eigen::MatrixXd* dg_dyb) override;
 
-  // The same system with its own dynamics workspace (for a second evaluating thread).
+  // The same system with its own dynamics workspace on the same DynamicsModel (for a second
+  // evaluating thread).
   std::unique_ptr<bvp::BvpProblem> clone() const override;
 
   const OptimalControlProblem& problem() const { return problem_; }
@@ -57,7 +61,8 @@ class HamiltonianSystem : public bvp::BvpProblem {
   void computeControl(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& nu2);
 
   OptimalControlProblem problem_;
-  std::shared_ptr<const RobotModel> model_;  // problem_.model, or a copy with scaled gravity
+  // problem_.model with its gravity × problem_.gravityScale, shared with every clone.
+  std::shared_ptr<const DynamicsModel> dynamics_;
   int n_;
   double rho_;
   Eigen::MatrixXd W1s_, W2s_, Rs_, RsInverse_;  // weights / ρ

@@ -17,7 +17,7 @@ std::string lightJointNote(const OptimalControlProblem& p) {
   int lightest = -1;
   double smallest = kLightInertia;  // kg·m²
   for (const Eigen::VectorXd* q : {&p.q0, &p.qf}) {
-    massMatrix(*p.model, workspace, *q, p.mp, D);
+    massMatrix(workspace, *q, p.mp, D);
     for (int i = 0; i < n; ++i) {
       if (p.model->joints[i].armature > 0.0) continue;
       if (D(i, i) < smallest) {

@@ -62,8 +62,8 @@ void inverseDynamicsGuess(const OptimalControlProblem& p, int nodes, Eigen::Vect
     q = y.col(k).segment(0, n);
     qd = y.col(k).segment(n, n);
     qdd = acceleration(k);
-    inverseDynamics(*p.model, workspace, q, qd, qdd, p.mp, U);
-    massMatrix(*p.model, workspace, q, p.mp, D);
+    inverseDynamics(workspace, q, qd, qdd, p.mp, U);
+    massMatrix(workspace, q, p.mp, D);
     y.col(k).segment(3 * n, n) = -D * (Rs * U);
   }
   for (int k = 0; k < nodes; ++k) {
@@ -72,8 +72,8 @@ void inverseDynamicsGuess(const OptimalControlProblem& p, int nodes, Eigen::Vect
     q = y.col(k).segment(0, n);
     qd = y.col(k).segment(n, n);
     nu2 = y.col(k).segment(3 * n, n);
-    inverseDynamics(*p.model, workspace, q, qd, acceleration(k), p.mp, U);
-    costateTerms(*p.model, workspace, q, qd, U, nu2, p.mp, terms, false);
+    inverseDynamics(workspace, q, qd, acceleration(k), p.mp, U);
+    costateTerms(workspace, q, qd, U, nu2, p.mp, terms, false);
     y.col(k).segment(2 * n, n) = -nu2dot - W2s * qd - terms.g.tail(n);
   }
 }

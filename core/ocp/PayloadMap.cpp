@@ -72,8 +72,9 @@ MapGrid planarGridFrame(const PlanarArm& arm, const Eigen::Vector3d& through) {
 }
 
 Eigen::Vector3d payloadPointAt(const RobotModel& model, const Eigen::VectorXd& q) {
-  DynamicsData<double> data(model);
-  forwardKinematics(model, data, q);
+  const DynamicsModel dynamics(model);
+  DynamicsData<double> data(dynamics);
+  forwardKinematics(dynamics, data, q);
   return data.payloadPosition;
 }
 

@@ -46,10 +46,11 @@ SpatialIkResult spatialInverseKinematics(const RobotModel& model, const Eigen::V
   }
   auto project = [&](Eigen::VectorXd& q) { q = q.cwiseMax(lower).cwiseMin(upper); };
 
-  DynamicsData<double> data(model);
+  const DynamicsModel dynamics(model);
+  DynamicsData<double> data(dynamics);
   Eigen::Matrix3Xd J(3, n);
   auto positionAt = [&](const Eigen::VectorXd& q) -> Eigen::Vector3d {
-    forwardKinematics(model, data, q);
+    forwardKinematics(dynamics, data, q);
     return data.payloadPosition;  // m, world
   };
 
@@ -66,7 +67,7 @@ SpatialIkResult spatialInverseKinematics(const RobotModel& model, const Eigen::V
       out.why = "cancelled";
       return out;
     }
-    payloadJacobian(model, data, out.q, J);  // ṗ = J q̇, m per rad (or m per m)
+    payloadJacobian(dynamics, data, out.q, J);  // ṗ = J q̇, m per rad (or m per m)
     const Eigen::Matrix3d A = J * J.transpose() + lambda * lambda * Eigen::Matrix3d::Identity();
     Eigen::VectorXd step = J.transpose() * A.ldlt().solve(e);
     const double size = step.cwiseAbs().maxCoeff();

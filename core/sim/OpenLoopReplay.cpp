@@ -45,14 +45,14 @@ class ArmReplay : public bvp::BvpProblem {
     f.resize(2 * n);
     f.head(n) = qd_;
     if (J) {
-      forwardDynamicsDerivatives(*model_, workspace_, q_, qd_, U, result_.problem.mp, derivatives_);
+      forwardDynamicsDerivatives(workspace_, q_, qd_, U, result_.problem.mp, derivatives_);
       f.tail(n) = derivatives_.qdd;
       J->setZero(2 * n, 2 * n);
       J->block(0, n, n, n).setIdentity();
       J->block(n, 0, n, n) = derivatives_.dqdd_dq;
       J->block(n, n, n, n) = derivatives_.dqdd_dqd;
     } else {
-      forwardDynamics(*model_, workspace_, q_, qd_, U, result_.problem.mp, qdd_);
+      forwardDynamics(workspace_, q_, qd_, U, result_.problem.mp, qdd_);
       f.tail(n) = qdd_;
     }
   }

@@ -55,7 +55,7 @@ void BM_ForwardDynamics(benchmark::State& st, const std::string& name) {
   Eigen::VectorXd qdd(model.dof());
   for (auto _ : st) {
     const State& s = states[static_cast<std::size_t>(k++ & 1)];
-    forwardDynamics(model, ws, s.q, s.qd, s.U, 2.0, qdd);
+    forwardDynamics(ws, s.q, s.qd, s.U, 2.0, qdd);
     benchmark::DoNotOptimize(qdd.data());
   }
 }
@@ -69,7 +69,7 @@ void BM_ForwardDynamicsDerivatives(benchmark::State& st, const std::string& name
   out.resize(model.dof());
   for (auto _ : st) {
     const State& s = states[static_cast<std::size_t>(k++ & 1)];
-    forwardDynamicsDerivatives(model, ws, s.q, s.qd, s.U, 2.0, out);
+    forwardDynamicsDerivatives(ws, s.q, s.qd, s.U, 2.0, out);
     benchmark::DoNotOptimize(out.dqdd_dq.data());
   }
 }
@@ -82,7 +82,7 @@ void BM_CostateTerms(benchmark::State& st, const std::string& name, bool secondO
   CostateTerms out(model.dof());
   for (auto _ : st) {
     const State& s = states[static_cast<std::size_t>(k++ & 1)];
-    costateTerms(model, ws, s.q, s.qd, s.U, s.lambda2, 2.0, out, secondOrder);
+    costateTerms(ws, s.q, s.qd, s.U, s.lambda2, 2.0, out, secondOrder);
     benchmark::DoNotOptimize(out.g.data());
   }
 }
@@ -97,7 +97,7 @@ void BM_CostateGradient(benchmark::State& st, const std::string& name) {
   Eigen::VectorXd qdd(model.dof()), g(2 * model.dof());
   for (auto _ : st) {
     const State& s = states[static_cast<std::size_t>(k++ & 1)];
-    costateGradient(model, ws, s.q, s.qd, s.U, s.lambda2, 2.0, qdd, g);
+    costateGradient(ws, s.q, s.qd, s.U, s.lambda2, 2.0, qdd, g);
     benchmark::DoNotOptimize(g.data());
   }
 }

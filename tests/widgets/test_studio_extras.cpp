@@ -97,8 +97,9 @@ class StudioExtrasTest : public QObject {
         std::abs(start.x() - target.x()) < 1e-9 && std::abs(start.z() - target.y()) < 1e-9,
         qPrintable(
             QStringLiteral("path starts at (%1, %2)").arg(start.x(), 0, 'g', 12).arg(start.z(), 0, 'g', 12)));
-    DynamicsData<double> data(model);
-    forwardKinematics<double>(model, data, Eigen::VectorXd(t->q.col(0)));
+    const DynamicsModel dynamics(model);
+    DynamicsData<double> data(dynamics);
+    forwardKinematics<double>(dynamics, data, Eigen::VectorXd(t->q.col(0)));
     QVERIFY((data.payloadPosition - start).norm() < 1e-12);
 
     // The other elbow: q0 becomes core's elbow-down solution of the same point, unrounded.

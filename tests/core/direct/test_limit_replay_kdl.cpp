@@ -89,7 +89,7 @@ TEST(LimitReplayKdl, ExportedTrajectoryReplaysThroughKdlAndAgreesWithTheReported
   Eigen::VectorXd qdd(n);
   for (size_t r = 0; r < 5; ++r) {
     x << csv.q[r * 7], csv.qd[r * 7];
-    forwardDynamics(*p.model, ws, csv.q[r * 7], csv.qd[r * 7], csv.u[r * 7], limit.mpLimit, qdd);
+    forwardDynamics(ws, csv.q[r * 7], csv.qd[r * 7], csv.u[r * 7], limit.mpLimit, qdd);
     EXPECT_LT((f(x, csv.u[r * 7]).tail(n) - qdd).cwiseAbs().maxCoeff(), 1e-8 * (1.0 + qdd.norm()));
   }
   x << p.q0, p.qd0;

@@ -82,8 +82,8 @@ TEST(LimitTrajectory, ObeysTheBoundsAndTheDynamicsAtMpLimitBetweenPoints) {
   std::vector<double> residual, residualLight;  // of the stall torque
   for (int k = 1; k + 1 < samples; ++k) {
     const Eigen::VectorXd qdd = (tr.qd.col(k + 1) - tr.qd.col(k - 1)) / (2.0 * dt);
-    inverseDynamics(*s.problem.model, ws, tr.q.col(k), tr.qd.col(k), qdd, s.limit.mpLimit, tau);
-    inverseDynamics(*s.problem.model, ws, tr.q.col(k), tr.qd.col(k), qdd, s.limit.mpLimit - 0.5, tauLight);
+    inverseDynamics(ws, tr.q.col(k), tr.qd.col(k), qdd, s.limit.mpLimit, tau);
+    inverseDynamics(ws, tr.q.col(k), tr.qd.col(k), qdd, s.limit.mpLimit - 0.5, tauLight);
     residual.push_back(((tau - tr.U.col(k)).cwiseQuotient(K1)).cwiseAbs().maxCoeff());
     residualLight.push_back(((tauLight - tr.U.col(k)).cwiseQuotient(K1)).cwiseAbs().maxCoeff());
   }
@@ -117,8 +117,8 @@ TEST(LimitTrajectory, CostatesSatisfyThePayloadConditionAndKeepHConstant) {
   const double dt = tr.t(1) - tr.t(0);
   for (int k = 0; k < samples; ++k) {
     const double mp = s.limit.mpLimit;
-    forwardDynamics(*s.problem.model, ws, tr.q.col(k), tr.qd.col(k), tr.U.col(k), mp + dm, ap);
-    forwardDynamics(*s.problem.model, ws, tr.q.col(k), tr.qd.col(k), tr.U.col(k), mp - dm, am);
+    forwardDynamics(ws, tr.q.col(k), tr.qd.col(k), tr.U.col(k), mp + dm, ap);
+    forwardDynamics(ws, tr.q.col(k), tr.qd.col(k), tr.U.col(k), mp - dm, am);
     const double v = tr.lambda.col(k).tail(n).dot((ap - am) / (2.0 * dm));
     integral += (k == 0 || k == samples - 1 ? 0.5 : 1.0) * v * dt;
   }

@@ -34,15 +34,15 @@ TEST(Armature, AddsToTheMassMatrixDiagonalAndTheTorque) {
       qd(i) = u(rng);
       qdd(i) = u(rng);
     }
-    massMatrix(bare, wsBare, q, 1.0, Dbare);
-    massMatrix(rotors, wsRotors, q, 1.0, Drotors);
+    massMatrix(wsBare, q, 1.0, Dbare);
+    massMatrix(wsRotors, q, 1.0, Drotors);
     Eigen::VectorXd armature(6);
     for (int i = 0; i < 6; ++i) armature(i) = rotors.joints[static_cast<size_t>(i)].armature;
     EXPECT_LT((Drotors - Dbare - Eigen::MatrixXd(armature.asDiagonal())).cwiseAbs().maxCoeff(), 1e-12);
-    inverseDynamics(bare, wsBare, q, qd, qdd, 1.0, tauBare);
-    inverseDynamics(rotors, wsRotors, q, qd, qdd, 1.0, tauRotors);
+    inverseDynamics(wsBare, q, qd, qdd, 1.0, tauBare);
+    inverseDynamics(wsRotors, q, qd, qdd, 1.0, tauRotors);
     EXPECT_LT((tauRotors - tauBare - armature.cwiseProduct(qdd)).cwiseAbs().maxCoeff(), 1e-10);
-    forwardDynamics(rotors, wsRotors, q, qd, tauRotors, 1.0, back);
+    forwardDynamics(wsRotors, q, qd, tauRotors, 1.0, back);
     EXPECT_LT((back - qdd).cwiseAbs().maxCoeff(), 1e-9);
   }
 }
@@ -56,7 +56,7 @@ TEST(Armature, CostateDerivativesMatchDifferences) {
   U << 20, -40, 10, 3, -2, 1;
   lambda2 << 0.3, -0.1, 0.2, 0.05, -0.02, 0.04;
   CostateTerms exact(6), plus(6), minus(6);
-  costateTerms(model, ws, q, qd, U, lambda2, 2.0, exact, true);
+  costateTerms(ws, q, qd, U, lambda2, 2.0, exact, true);
   const double h = 1e-6;
   for (int k = 0; k < 12; ++k) {
     Eigen::VectorXd qp = q, qm = q, qdp = qd, qdm = qd;
@@ -67,8 +67,8 @@ TEST(Armature, CostateDerivativesMatchDifferences) {
       qdp(k - 6) += h;
       qdm(k - 6) -= h;
     }
-    costateTerms(model, ws, qp, qdp, U, lambda2, 2.0, plus, false);
-    costateTerms(model, ws, qm, qdm, U, lambda2, 2.0, minus, false);
+    costateTerms(ws, qp, qdp, U, lambda2, 2.0, plus, false);
+    costateTerms(ws, qm, qdm, U, lambda2, 2.0, minus, false);
     const Eigen::VectorXd dg = (plus.g - minus.g) / (2 * h);
     const double scale = 1.0 + exact.dg_dX.col(k).cwiseAbs().maxCoeff();
     EXPECT_LT((dg - exact.dg_dX.col(k)).cwiseAbs().maxCoeff(), 1e-5 * scale) << "column " << k;

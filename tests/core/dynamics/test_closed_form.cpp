@@ -32,10 +32,10 @@ void expectTwoLinkClosedForm(const RobotModel& model) {
     const Eigen::Matrix2d Dref = planarTwoLinkMassMatrix(p, q, mp);
     const Eigen::Vector2d Cref = planarTwoLinkCoriolis(p, q, qd, mp);
     const Eigen::Vector2d Gref = planarTwoLinkGravity(p, q, mp);
-    massMatrix(model, ws, q, mp, D);
-    biasForces(model, ws, q, zero, mp, G);
-    biasForces(model, ws, q, qd, mp, CG);
-    inverseDynamics(model, ws, q, qd, qdd, mp, tau);
+    massMatrix(ws, q, mp, D);
+    biasForces(ws, q, zero, mp, G);
+    biasForces(ws, q, qd, mp, CG);
+    inverseDynamics(ws, q, qd, qdd, mp, tau);
     const double tol = 1e-12 * (1.0 + maxAbs(Dref));
     EXPECT_LE(maxAbs(D - Dref), tol) << "q = " << q.transpose() << ", mp = " << mp;
     EXPECT_LE(maxAbs(G - Gref), 1e-12 * (1.0 + maxAbs(Gref)));
@@ -43,7 +43,7 @@ void expectTwoLinkClosedForm(const RobotModel& model) {
     const Eigen::Vector2d tauRef = Dref * qdd + Cref + Gref;
     EXPECT_LE(maxAbs(tau - tauRef), 1e-12 * (1.0 + maxAbs(tauRef)));
     // Forward kinematics of the payload point, in the X–Z plane.
-    forwardKinematics(model, ws.data(), Eigen::VectorXd(q));
+    forwardKinematics(ws.model(), ws.data(), Eigen::VectorXd(q));
     const Eigen::Vector2d tip = planarTwoLinkTip(p, q);
     EXPECT_NEAR(ws.data().payloadPosition.x(), tip.x(), 1e-12);
     EXPECT_NEAR(ws.data().payloadPosition.y(), 0.0, 1e-12);
@@ -67,21 +67,22 @@ TEST(Kinematics, PayloadJacobianMatchesFiniteDifferences) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
   for (const RobotModel& model : spatialModels()) {
-    DynamicsData<double> data(model);
+    const DynamicsModel dynamics(model);
+    DynamicsData<double> data(dynamics);
     const int n = model.dof();
     Eigen::Matrix3Xd J(3, n);
     for (int trial = 0; trial < 10; ++trial) {
       Eigen::VectorXd q(n);
       for (int i = 0; i < n; ++i) q(i) = u(rng);
-      payloadJacobian(model, data, q, J);
+      payloadJacobian(dynamics, data, q, J);
       const double h = 1e-6;
       for (int j = 0; j < n; ++j) {
         Eigen::VectorXd qp = q, qm = q;
         qp(j) += h;
         qm(j) -= h;
-        forwardKinematics(model, data, qp);
+        forwardKinematics(dynamics, data, qp);
         const Eigen::Vector3d pp = data.payloadPosition;
-        forwardKinematics(model, data, qm);
+        forwardKinematics(dynamics, data, qm);
         const Eigen::Vector3d fd = (pp - data.payloadPosition) / (2 * h);
         EXPECT_LE((J.col(j) - fd).norm(), 1e-8) << model.name << " column " << j;
       }
@@ -105,22 +106,23 @@ TEST(Dynamics, CrbaRneaAndNZFormAgree) {
         U(i) = 5.0 * u(rng);
       }
       const double mp = mass(rng);
-      massMatrix(model, ws, q, mp, D);
+      massMatrix(ws, q, mp, D);
       EXPECT_LE(maxAbs(D - D.transpose()), 1e-14 * maxAbs(D));
       RobotModel noGravity = model;
       noGravity.gravity.setZero();
-      DynamicsData<double> data(noGravity);
+      const DynamicsModel dynamics(noGravity);
+      DynamicsData<double> data(dynamics);
       for (int j = 0; j < n; ++j) {
         const Eigen::VectorXd e = Eigen::VectorXd::Unit(n, j);
-        rnea(noGravity, data, q, Eigen::VectorXd::Zero(n).eval(), e, mp);
+        rnea(dynamics, data, q, Eigen::VectorXd::Zero(n).eval(), e, mp);
         EXPECT_LE((data.tau - D.col(j)).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + maxAbs(D))) << model.name;
       }
-      forwardDynamics(model, ws, q, qd, U, mp, qdd);
-      forwardDynamicsNZ(model, ws, q, qd, mp, N, Z);
+      forwardDynamics(ws, q, qd, U, mp, qdd);
+      forwardDynamicsNZ(ws, q, qd, mp, N, Z);
       const Eigen::VectorXd viaNZ = N + Z * U;
       EXPECT_LE((viaNZ - qdd).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + qdd.cwiseAbs().maxCoeff())) << model.name;
       EXPECT_LE(maxAbs(D * Z - Eigen::MatrixXd::Identity(n, n)), 1e-9) << model.name;
-      inverseDynamics(model, ws, q, qd, qdd, mp, tau);
+      inverseDynamics(ws, q, qd, qdd, mp, tau);
       EXPECT_LE((tau - U).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + U.cwiseAbs().maxCoeff())) << model.name;
     }
   }
@@ -130,7 +132,7 @@ TEST(Dynamics, RejectsBadInput) {
   const RobotModel model = testmodels::makeTwoLinkModel();
   DynamicsWorkspace ws(model);
   Eigen::VectorXd qdd;
-  EXPECT_THROW(forwardDynamics(model, ws, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(2),
+  EXPECT_THROW(forwardDynamics(ws, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(2),
                                Eigen::VectorXd::Zero(2), 0.0, qdd),
                std::invalid_argument);
   RobotModel empty;
@@ -143,7 +145,7 @@ TEST(Dynamics, RejectsBadInput) {
   RobotModel massless = model;
   for (BodyInertia& b : massless.bodies) b = BodyInertia{};
   DynamicsWorkspace wsMassless(massless);
-  EXPECT_THROW(forwardDynamics(massless, wsMassless, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2),
+  EXPECT_THROW(forwardDynamics(wsMassless, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2),
                                Eigen::VectorXd::Zero(2), 0.0, qdd),
                ModelError);
 }

@@ -30,8 +30,9 @@ TEST(CostateHessian, ForwardOverReverseEqualsSecondOrderForwardMode) {
   for (const auto& [name, model] : arms) {
     SCOPED_TRACE(name);
     const int n = model.dof();
-    auto engine = DerivativeEngine::create(model);
-    DynamicsData<double> data(model);
+    const DynamicsModel dynamics(model);
+    auto engine = DerivativeEngine::create(dynamics);
+    DynamicsData<double> data(dynamics);
     RneaAdjointData adjoint(n);
     for (int trial = 0; trial < 3; ++trial) {
       Eigen::VectorXd q(n), qd(n), a0(n), mu(n);
@@ -45,16 +46,16 @@ TEST(CostateHessian, ForwardOverReverseEqualsSecondOrderForwardMode) {
       }
       const double mp = mass(rng);
       Eigen::MatrixXd reference(2 * n, 2 * n), reverse(2 * n, 2 * n), dDmu_dX;
-      engine->costateHessian(model, q, qd, a0, A, mu, mp, reference);
+      engine->costateHessian(dynamics, q, qd, a0, A, mu, mp, reference);
       const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-      rneaJacobianReverse(model, data, adjoint, q, zero, mu, mp, Eigen::Vector3d::Zero(), dDmu_dX);
-      engine->costateHessianReverse(model, q, qd, a0, A, mu, mp, dDmu_dX, reverse);
+      rneaJacobianReverse(dynamics, data, adjoint, q, zero, mu, mp, Eigen::Vector3d::Zero(), dDmu_dX);
+      engine->costateHessianReverse(dynamics, q, qd, a0, A, mu, mp, dDmu_dX, reverse);
       const double scale = std::max(1.0, reference.cwiseAbs().maxCoeff());
       EXPECT_LT((reverse - reference).cwiseAbs().maxCoeff(), 1e-11 * scale) << "trial " << trial;
       EXPECT_EQ((reverse - reverse.transpose()).cwiseAbs().maxCoeff(), 0.0);
       // Without the Aᵀ ∂(Dμ)/∂X term the result is not the Hessian (the term matters).
       Eigen::MatrixXd withoutPath(2 * n, 2 * n);
-      engine->costateHessianReverse(model, q, qd, a0, A, mu, mp, Eigen::MatrixXd::Zero(n, 2 * n), withoutPath);
+      engine->costateHessianReverse(dynamics, q, qd, a0, A, mu, mp, Eigen::MatrixXd::Zero(n, 2 * n), withoutPath);
       EXPECT_GT((withoutPath - reference).cwiseAbs().maxCoeff(), 1e-6 * scale);
     }
   }

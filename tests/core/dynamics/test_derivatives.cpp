@@ -74,26 +74,26 @@ TEST(CostateTerms, MatchCentralDifferences) {
         lambda2(i) = u(rng);
       }
       const double mp = mass(rng);
-      costateTerms(model, ws, q, qd, U, lambda2, mp, terms, true);
+      costateTerms(ws, q, qd, U, lambda2, mp, terms, true);
 
       Eigen::VectorXd qdd;
-      forwardDynamics(model, wsFd, q, qd, U, mp, qdd);
+      forwardDynamics(wsFd, q, qd, U, mp, qdd);
       EXPECT_TRUE(closeRelative(terms.qdd, qdd, 1e-12));
 
       const double h = 1e-4;
       const auto qddOfQ = [&](const Eigen::VectorXd& x) {
         Eigen::VectorXd a;
-        forwardDynamics(model, wsFd, x, qd, U, mp, a);
+        forwardDynamics(wsFd, x, qd, U, mp, a);
         return a;
       };
       const auto qddOfQd = [&](const Eigen::VectorXd& x) {
         Eigen::VectorXd a;
-        forwardDynamics(model, wsFd, q, x, U, mp, a);
+        forwardDynamics(wsFd, q, x, U, mp, a);
         return a;
       };
       const auto qddOfU = [&](const Eigen::VectorXd& x) {
         Eigen::VectorXd a;
-        forwardDynamics(model, wsFd, q, qd, x, mp, a);
+        forwardDynamics(wsFd, q, qd, x, mp, a);
         return a;
       };
       EXPECT_TRUE(closeRelative(terms.dqdd_dq, centralJacobian(qddOfQ, q, h), 1e-6));
@@ -105,13 +105,13 @@ TEST(CostateTerms, MatchCentralDifferences) {
       // φ = λ2ᵀ q̈ and its gradient g.
       const auto phiOfX = [&](const Eigen::VectorXd& x) {
         Eigen::VectorXd a;
-        forwardDynamics(model, wsFd, x.head(n), x.tail(n), U, mp, a);
+        forwardDynamics(wsFd, x.head(n), x.tail(n), U, mp, a);
         return Eigen::VectorXd::Constant(1, lambda2.dot(a));
       };
       EXPECT_TRUE(closeRelative(terms.g, centralJacobian(phiOfX, X, h).transpose(), 1e-6));
       // ∂g/∂X by differences of the first-order g.
       const auto gOfX = [&](const Eigen::VectorXd& x) {
-        costateTerms(model, wsFd, x.head(n), x.tail(n), U, lambda2, mp, fdTerms, false);
+        costateTerms(wsFd, x.head(n), x.tail(n), U, lambda2, mp, fdTerms, false);
         return Eigen::VectorXd(fdTerms.g);
       };
       const Eigen::MatrixXd dgFd = centralJacobian(gOfX, X, h);
@@ -121,18 +121,18 @@ TEST(CostateTerms, MatchCentralDifferences) {
       const auto zLambdaOfQ = [&](const Eigen::VectorXd& x) {
         Eigen::VectorXd N;
         Eigen::MatrixXd Z;
-        forwardDynamicsNZ(model, wsFd, x, qd, mp, N, Z);
+        forwardDynamicsNZ(wsFd, x, qd, mp, N, Z);
         return Eigen::VectorXd(Z * lambda2);
       };
       EXPECT_TRUE(closeRelative(terms.dZlambda_dq, centralJacobian(zLambdaOfQ, q, h), 1e-6));
 
       // The first-order call gives the same first-order terms.
       CostateTerms first(n);
-      costateTerms(model, wsFd, q, qd, U, lambda2, mp, first, false);
+      costateTerms(wsFd, q, qd, U, lambda2, mp, first, false);
       EXPECT_TRUE(closeRelative(first.dqdd_dq, terms.dqdd_dq, 1e-13));
       EXPECT_TRUE(closeRelative(first.g, terms.g, 1e-13));
       ForwardDynamicsDerivatives fdd;
-      forwardDynamicsDerivatives(model, wsFd, q, qd, U, mp, fdd);
+      forwardDynamicsDerivatives(wsFd, q, qd, U, mp, fdd);
       EXPECT_TRUE(closeRelative(fdd.dqdd_dqd, terms.dqdd_dqd, 1e-13));
       EXPECT_TRUE(closeRelative(fdd.Z, terms.Z, 1e-13));
     }

@@ -39,7 +39,7 @@ int rhs(sunrealtype /*t*/, N_Vector y, N_Vector ydot, void* user) {
     arm->qd(i) = yv[n + i];
   }
   try {
-    forwardDynamics(*arm->model, *arm->ws, arm->q, arm->qd, arm->zero, arm->mp, arm->qdd);
+    forwardDynamics(*arm->ws, arm->q, arm->qd, arm->zero, arm->mp, arm->qdd);
   } catch (const std::exception&) {
     return -1;
   }
@@ -59,8 +59,8 @@ double energyDrift(const RobotModel& model, const Eigen::VectorXd& q0, const Eig
   DynamicsWorkspace wsEnergy(model);
   Arm arm{&model, &ws, mp, q0, qd0, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
   const auto energy = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double& kinetic) {
-    kinetic = kineticEnergy(model, wsEnergy, q, qd, mp);
-    return kinetic + potentialEnergy(model, wsEnergy, q, mp);
+    kinetic = kineticEnergy(wsEnergy, q, qd, mp);
+    return kinetic + potentialEnergy(wsEnergy, q, mp);
   };
 
   SUNContext ctx = nullptr;
@@ -153,12 +153,12 @@ TEST(Energy, TwoLinkMatchesClosedForm) {
   DynamicsWorkspace ws(model);
   const Eigen::Vector2d q(0.3, -0.7), qd(1.1, -0.4);
   const double mp = 2.5;
-  const double K = kineticEnergy(model, ws, q, qd, mp);
+  const double K = kineticEnergy(ws, q, qd, mp);
   EXPECT_NEAR(K, 0.5 * qd.dot(planarTwoLinkMassMatrix(p, q, mp) * qd), 1e-12);
   const double z1 = p.lc1 * std::sin(q(0));
   const double z2 = p.L1 * std::sin(q(0)) + p.lc2 * std::sin(q(0) + q(1));
   const double zt = p.L1 * std::sin(q(0)) + p.L2 * std::sin(q(0) + q(1));
-  EXPECT_NEAR(potentialEnergy(model, ws, q, mp), p.g * (p.m1 * z1 + p.m2 * z2 + mp * zt), 1e-12);
+  EXPECT_NEAR(potentialEnergy(ws, q, mp), p.g * (p.m1 * z1 + p.m2 * z2 + mp * zt), 1e-12);
 }
 
 }  // namespace

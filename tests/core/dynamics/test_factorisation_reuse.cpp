@@ -20,7 +20,7 @@ struct State {
 CostateTerms freshTerms(const RobotModel& model, const State& s) {
   DynamicsWorkspace ws(model);
   CostateTerms out(model.dof());
-  costateTerms(model, ws, s.q, s.qd, s.U, s.lambda2, s.mp, out, true);
+  costateTerms(ws, s.q, s.qd, s.U, s.lambda2, s.mp, out, true);
   return out;
 }
 
@@ -52,10 +52,10 @@ TEST(FactorisationReuse, InterleavedStatesMatchAFreshWorkspace) {
   Eigen::MatrixXd Z;
   for (const State& s : order) {
     // The control law's call first, as HamiltonianSystem does, then the costate terms.
-    forwardDynamicsNZ(model, ws, s.q, s.qd, s.mp, N, Z);
-    costateTerms(model, ws, s.q, s.qd, s.U, s.lambda2, s.mp, out, true);
+    forwardDynamicsNZ(ws, s.q, s.qd, s.mp, N, Z);
+    costateTerms(ws, s.q, s.qd, s.U, s.lambda2, s.mp, out, true);
     expectSame(out, freshTerms(model, s));
-    forwardDynamics(model, ws, s.q, s.qd, s.U, s.mp, qdd);
+    forwardDynamics(ws, s.q, s.qd, s.U, s.mp, qdd);
     EXPECT_EQ(qdd, out.qdd);
   }
 }
@@ -84,31 +84,42 @@ TEST(FactorisationReuse, JointTransformsFollowEveryNewQ) {
     DynamicsWorkspace fresh(model);
     Eigen::MatrixXd Dfresh;
     Eigen::VectorXd tauFresh;
-    massMatrix(model, fresh, *q, 1.5, Dfresh);
-    inverseDynamics(model, fresh, *q, qd, qdd, 1.5, tauFresh);
+    massMatrix(fresh, *q, 1.5, Dfresh);
+    inverseDynamics(fresh, *q, qd, qdd, 1.5, tauFresh);
     // Inverse dynamics first here, the mass matrix first there.
-    inverseDynamics(model, ws, *q, qd, qdd, 1.5, tau);
-    massMatrix(model, ws, *q, 1.5, D);
+    inverseDynamics(ws, *q, qd, qdd, 1.5, tau);
+    massMatrix(ws, *q, 1.5, D);
     EXPECT_EQ(D, Dfresh);
     EXPECT_EQ(tau, tauFresh);
   }
   }
 }
 
-TEST(FactorisationReuse, AChangedGravitySeesANewBias) {
+// A workspace computes with the DynamicsModel it was built from: editing the RobotModel
+// afterwards changes nothing there, and a workspace of the edited model sees the new gravity.
+TEST(FactorisationReuse, AWorkspaceKeepsTheModelItWasBuiltFrom) {
   RobotModel model = testmodels::makeTwoLinkModel();
   const Eigen::VectorXd q = Eigen::Vector2d(0.3, -1.1), qd = Eigen::Vector2d(0.5, 0.2);
   const Eigen::VectorXd U = Eigen::Vector2d(3.0, -1.0);
   DynamicsWorkspace ws(model);
   Eigen::VectorXd before, after;
-  forwardDynamics(model, ws, q, qd, U, 1.0, before);
+  forwardDynamics(ws, q, qd, U, 1.0, before);
   model.gravity *= 0.5;
-  forwardDynamics(model, ws, q, qd, U, 1.0, after);
-  DynamicsWorkspace fresh(model);
-  Eigen::VectorXd expected;
-  forwardDynamics(model, fresh, q, qd, U, 1.0, expected);
-  EXPECT_EQ(after, expected);
-  EXPECT_GT((after - before).norm(), 1e-3);
+  forwardDynamics(ws, q, qd, U, 1.0, after);
+  EXPECT_EQ(after, before);
+  DynamicsWorkspace edited(model);
+  Eigen::VectorXd halfGravity;
+  forwardDynamics(edited, q, qd, U, 1.0, halfGravity);
+  EXPECT_GT((halfGravity - before).norm(), 1e-3);
+  // Two workspaces sharing one DynamicsModel give the numbers of a workspace of its own.
+  const auto shared = DynamicsModel::build(model);
+  DynamicsWorkspace a(shared), b(shared);
+  Eigen::VectorXd qddA, qddB;
+  forwardDynamics(a, q, qd, U, 1.0, qddA);
+  forwardDynamics(b, q, qd, U, 1.0, qddB);
+  EXPECT_EQ(qddA, halfGravity);
+  EXPECT_EQ(qddB, halfGravity);
+  EXPECT_EQ(&a.model(), &b.model());
 }
 
 }  // namespace

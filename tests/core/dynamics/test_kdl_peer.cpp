@@ -35,8 +35,8 @@ void expectAgreesWithKdl(const RobotModel& model) {
     for (int i = 0; i < n; ++i) q(i) = u(rng);
     ASSERT_EQ(kdl.JntToMass(q, Dk), 0);
     ASSERT_EQ(kdl.JntToGravity(q, gk), 0);
-    massMatrix(model, ws, q.data, mp, D);
-    biasForces(model, ws, q.data, Eigen::VectorXd::Zero(n), mp, G);
+    massMatrix(ws, q.data, mp, D);
+    biasForces(ws, q.data, Eigen::VectorXd::Zero(n), mp, G);
     EXPECT_LE((D - Dk.data).cwiseAbs().maxCoeff(), 1e-9) << model.name << " D at q = " << q.data.transpose();
     EXPECT_LE((G - gk.data).cwiseAbs().maxCoeff(), 1e-9) << model.name << " G at q = " << q.data.transpose();
   }

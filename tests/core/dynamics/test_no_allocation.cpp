@@ -52,11 +52,11 @@ void expectNoAllocation(const RobotModel& model) {
   const long before = allocations.load();
   for (int k = 0; k < 10; ++k) {
     q(0) += 0.01;
-    forwardDynamics(model, ws, q, qd, U, 1.5, qdd);
-    forwardDynamicsNZ(model, ws, q, qd, 1.5, N, Z);
-    forwardDynamicsDerivatives(model, ws, q, qd, U, 1.5, fdd);
-    costateTerms(model, ws, q, qd, U, lambda2, 1.5, terms, false);
-    costateTerms(model, ws, q, qd, U, lambda2, 1.5, terms, true);
+    forwardDynamics(ws, q, qd, U, 1.5, qdd);
+    forwardDynamicsNZ(ws, q, qd, 1.5, N, Z);
+    forwardDynamicsDerivatives(ws, q, qd, U, 1.5, fdd);
+    costateTerms(ws, q, qd, U, lambda2, 1.5, terms, false);
+    costateTerms(ws, q, qd, U, lambda2, 1.5, terms, true);
   }
   EXPECT_EQ(allocations.load() - before, 0) << model.name;
   // The counter works: a fresh vector allocates.

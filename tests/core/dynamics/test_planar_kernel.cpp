@@ -97,14 +97,15 @@ TEST(PlanarKernel, AgreesWithTheSpatialAlgorithms) {
     SCOPED_TRACE(name);
     const RobotModel spatialModel = spatialCopy(planarModel);
     const int n = planarModel.dof();
-    DynamicsData<double> dataP(planarModel), dataS(spatialModel);
-    ASSERT_TRUE(dataP.planar.has_value());
-    ASSERT_FALSE(dataS.planar.has_value());
+    const DynamicsModel dynamicsP(planarModel), dynamicsS(spatialModel);
+    DynamicsData<double> dataP(dynamicsP), dataS(dynamicsS);
+    ASSERT_TRUE(dynamicsP.planar.has_value());
+    ASSERT_FALSE(dynamicsS.planar.has_value());
     RneaAdjointData adjP(n), adjS(n);
     DynamicsWorkspace wsP(planarModel), wsS(spatialModel);
     CostateTerms termsP(n), termsS(n);
-    auto engineP = DerivativeEngine::create(planarModel);
-    auto engineS = DerivativeEngine::create(spatialModel);
+    auto engineP = DerivativeEngine::create(dynamicsP);
+    auto engineS = DerivativeEngine::create(dynamicsS);
     for (int trial = 0; trial < 4; ++trial) {
       Eigen::VectorXd q(n), qd(n), qdd(n), mu(n), U(n), lambda2(n);
       for (int i = 0; i < n; ++i) {
@@ -117,26 +118,26 @@ TEST(PlanarKernel, AgreesWithTheSpatialAlgorithms) {
       }
       const double mp = trial == 0 ? 0.0 : mass(rng);
 
-      rnea(planarModel, dataP, q, qd, qdd, mp);
-      rnea(spatialModel, dataS, q, qd, qdd, mp);
+      rnea(dynamicsP, dataP, q, qd, qdd, mp);
+      rnea(dynamicsS, dataS, q, qd, qdd, mp);
       EXPECT_LT(gap(dataP.tau, dataS.tau), 1e-12) << "tau";
-      crba(planarModel, dataP, q, mp);
-      crba(spatialModel, dataS, q, mp);
+      crba(dynamicsP, dataP, q, mp);
+      crba(dynamicsS, dataS, q, mp);
       EXPECT_LT(gap(dataP.D, dataS.D), 1e-12) << "D";
 
       Eigen::VectorXd gradP, gradS;
-      const double psiP = rneaGradient(planarModel, dataP, adjP, q, qd, qdd, mp, planarModel.gravity, mu, gradP);
+      const double psiP = rneaGradient(dynamicsP, dataP, adjP, q, qd, qdd, mp, planarModel.gravity, mu, gradP);
       const double psiS =
-          rneaGradient(spatialModel, dataS, adjS, q, qd, qdd, mp, spatialModel.gravity, mu, gradS);
+          rneaGradient(dynamicsS, dataS, adjS, q, qd, qdd, mp, spatialModel.gravity, mu, gradS);
       EXPECT_NEAR(psiP, psiS, 1e-12 * std::max(1.0, std::abs(psiS)));
       EXPECT_LT(gap(gradP, gradS), 1e-12) << "gradient";
       Eigen::MatrixXd jacP, jacS;
-      rneaJacobianReverse(planarModel, dataP, adjP, q, qd, qdd, mp, planarModel.gravity, jacP);
-      rneaJacobianReverse(spatialModel, dataS, adjS, q, qd, qdd, mp, spatialModel.gravity, jacS);
+      rneaJacobianReverse(dynamicsP, dataP, adjP, q, qd, qdd, mp, planarModel.gravity, jacP);
+      rneaJacobianReverse(dynamicsS, dataS, adjS, q, qd, qdd, mp, spatialModel.gravity, jacS);
       EXPECT_LT(gap(jacP, jacS), 1e-12) << "dtau/dX";
 
-      costateTerms(planarModel, wsP, q, qd, U, lambda2, mp, termsP, true);
-      costateTerms(spatialModel, wsS, q, qd, U, lambda2, mp, termsS, true);
+      costateTerms(wsP, q, qd, U, lambda2, mp, termsP, true);
+      costateTerms(wsS, q, qd, U, lambda2, mp, termsS, true);
       EXPECT_LT(gap(termsP.qdd, termsS.qdd), 1e-11) << "qdd";
       EXPECT_LT(gap(termsP.dqdd_dq, termsS.dqdd_dq), 1e-11) << "dqdd/dq";
       EXPECT_LT(gap(termsP.dqdd_dqd, termsS.dqdd_dqd), 1e-11) << "dqdd/dqd";
@@ -147,8 +148,8 @@ TEST(PlanarKernel, AgreesWithTheSpatialAlgorithms) {
 
       // The second-order forward-mode engine (Dual2) runs the planar kernel too.
       Eigen::MatrixXd A = Eigen::MatrixXd::Random(n, 2 * n), HP(2 * n, 2 * n), HS(2 * n, 2 * n);
-      engineP->costateHessian(planarModel, q, qd, qdd, A, mu, mp, HP);
-      engineS->costateHessian(spatialModel, q, qd, qdd, A, mu, mp, HS);
+      engineP->costateHessian(dynamicsP, q, qd, qdd, A, mu, mp, HP);
+      engineS->costateHessian(dynamicsS, q, qd, qdd, A, mu, mp, HS);
       EXPECT_LT(gap(HP, HS), 1e-10) << "Dual2 Hessian";
     }
   }

@@ -41,7 +41,8 @@ TEST(RneaAdjoint, GradientMatchesForwardModeAndCentralDifferences) {
     SCOPED_TRACE(c.name);
     const RobotModel& model = c.model;
     const int n = model.dof();
-    DynamicsData<double> data(model);
+    const DynamicsModel dynamics(model);
+    DynamicsData<double> data(dynamics);
     RneaAdjointData adjoint(n);
     for (int trial = 0; trial < 4; ++trial) {
       Eigen::VectorXd q(n), qd(n), qdd(n), mu(n);
@@ -53,17 +54,17 @@ TEST(RneaAdjoint, GradientMatchesForwardModeAndCentralDifferences) {
       }
       const double mp = mass(rng);
       Eigen::VectorXd grad;
-      const double psi = rneaGradient(model, data, adjoint, q, qd, qdd, mp, model.gravity, mu, grad);
+      const double psi = rneaGradient(dynamics, data, adjoint, q, qd, qdd, mp, model.gravity, mu, grad);
       ASSERT_EQ(grad.size(), 2 * n);
 
       // ψ itself is μᵀ τ of a plain RNEA call.
-      DynamicsData<double> plain(model);
-      rnea(model, plain, q, qd, qdd, mp);
+      DynamicsData<double> plain(dynamics);
+      rnea(dynamics, plain, q, qd, qdd, mp);
       EXPECT_NEAR(psi, mu.dot(plain.tau), 1e-12 * std::max(1.0, std::abs(psi)));
 
       // Central differences of ψ along each coordinate of X = [q; q̇] (h = 1e-5: error ~h²).
       auto psiAt = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& xd) {
-        rnea(model, plain, x, xd, qdd, mp);
+        rnea(dynamics, plain, x, xd, qdd, mp);
         return mu.dot(plain.tau);
       };
       Eigen::VectorXd differences(2 * n);
@@ -101,8 +102,8 @@ TEST(RneaAdjoint, CostateGradientEqualsTheForwardModeCostateTerms) {
       }
       const double mp = mass(rng);
       Eigen::VectorXd qdd, g;
-      costateGradient(model, reverse, q, qd, U, lambda2, mp, qdd, g);
-      costateTerms(model, forward, q, qd, U, lambda2, mp, terms, false);
+      costateGradient(reverse, q, qd, U, lambda2, mp, qdd, g);
+      costateTerms(forward, q, qd, U, lambda2, mp, terms, false);
       EXPECT_LT(maxRelativeGap(qdd, terms.qdd), 1e-12);
       EXPECT_LT(maxRelativeGap(g, terms.g), 1e-10);
     }

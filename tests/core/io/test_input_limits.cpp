@@ -125,12 +125,12 @@ TEST_F(InputLimits, ChainOverTheJointCapIsRefusedAndOneAtTheCapSolves) {
   const Eigen::VectorXd qd = Eigen::VectorXd::LinSpaced(cap, 0.3, -0.2);    // rad/s
   const Eigen::VectorXd qdd = Eigen::VectorXd::LinSpaced(cap, -1.0, 2.0);   // rad/s²
   Eigen::VectorXd tau, back;
-  payload::inverseDynamics(model, ws, q, qd, qdd, 0.5, tau);
-  payload::forwardDynamics(model, ws, q, qd, tau, 0.5, back);
+  payload::inverseDynamics(ws, q, qd, qdd, 0.5, tau);
+  payload::forwardDynamics(ws, q, qd, tau, 0.5, back);
   EXPECT_LT((back - qdd).cwiseAbs().maxCoeff(), 1e-8);
   payload::ForwardDynamicsDerivatives d;
   d.resize(cap);
-  payload::forwardDynamicsDerivatives(model, ws, q, qd, tau, 0.5, d);
+  payload::forwardDynamicsDerivatives(ws, q, qd, tau, 0.5, d);
   EXPECT_LT((d.qdd - qdd).cwiseAbs().maxCoeff(), 1e-8);
 
   const std::string over = "l" + std::to_string(cap + 1);

@@ -24,14 +24,16 @@ std::string modelPath(const std::string& relative) {
 
 // World payload point by core's forward kinematics.
 Eigen::Vector3d payloadAt(const RobotModel& model, const Eigen::VectorXd& q) {
-  DynamicsData<double> data(model);
-  forwardKinematics<double>(model, data, q);
+  const DynamicsModel dynamics(model);
+  DynamicsData<double> data(dynamics);
+  forwardKinematics<double>(dynamics, data, q);
   return data.payloadPosition;
 }
 
 Eigen::Vector3d elbowAt(const RobotModel& model, const Eigen::VectorXd& q) {
-  DynamicsData<double> data(model);
-  forwardKinematics<double>(model, data, q);
+  const DynamicsModel dynamics(model);
+  DynamicsData<double> data(dynamics);
+  forwardKinematics<double>(dynamics, data, q);
   return bodyFrame(data, 1).translation();
 }
 
