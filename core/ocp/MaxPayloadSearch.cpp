@@ -235,6 +235,12 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
   // Strides halfway to the guess while they are longer than the paper's step (the approach);
   // the first refused stride ends the approach without halving anything.
   bool approach = guided && std::isfinite(out.limitGuess);
+  // Payloads (kg) whose seeded retry failed, with what the seed said.
+  struct SeededFailure {
+    double mp;
+    std::string directSeed, message;
+  };
+  std::vector<SeededFailure> seededFailures;
   // The payload loop of the paper's Fig. 1: step up from mp while the attempts succeed,
   // halve the step on a failure, stop when it falls below e.
   auto walk = [&] {
@@ -259,8 +265,16 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
       // A failed attempt counts only after the direct-seeded attempt at the same payload also
       // failed: on an arm whose payload problem has several local maxima (one per homotopy class
       // of motions) the seed can carry the search onto a branch that goes further.
-      if (!acceptable(r) && options.solve.seed && r.bvp.status != bvp::BvpStatus::Cancelled && !stopped() &&
-          elapsed(start) < options.timeCap && out.solves < options.maxSolves) {
+      // The seeded attempt is made once per payload: the same problem gives the same seed,
+      // so a second failed warm attempt there (after the search stepped back and came up
+      // again) stands on the first seeded attempt's failure.
+      const auto triedBefore = std::find_if(seededFailures.begin(), seededFailures.end(),
+                                            [&](const SeededFailure& f) { return f.mp == mp + next; });
+      if (!acceptable(r) && triedBefore != seededFailures.end()) {
+        r.directSeed = triedBefore->directSeed;
+        r.directSeedMessage = triedBefore->message + " (the seeded attempt at this payload, made before)";
+      } else if (!acceptable(r) && options.solve.seed && r.bvp.status != bvp::BvpStatus::Cancelled && !stopped() &&
+                 elapsed(start) < options.timeCap && out.solves < options.maxSolves) {
         OcpResult seeded = seededAttempt(mp + next, out.runs.back().get(), true);
         if (seeded.bvp.nodes() > 0 || seeded.bvp.status == bvp::BvpStatus::Cancelled) {
           r = std::move(seeded);
@@ -268,6 +282,9 @@ PayloadSearchResult findMaxPayload(const OptimalControlProblem& problem,
           r.directSeed = seeded.directSeed;
           r.directSeedMessage = seeded.directSeedMessage;
         }
+        const bool stop = r.bvp.status == bvp::BvpStatus::Cancelled || r.bvp.status == bvp::BvpStatus::TimeCap ||
+                          stopped();
+        if (!acceptable(r) && !stop) seededFailures.push_back({mp + next, r.directSeed, r.directSeedMessage});
       }
       if (acceptable(r)) {
         mp += next;

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,39 @@ TEST(MaxPayloadSearch, FailFastGivesAFailedAttemptOneMesh) {
   // Both searches accept only converged payloads with Eq. 26 below ε; on the paper's case
   // (W2 = 0) they find the same mp_max (Table 2).
   EXPECT_DOUBLE_EQ(fast.mpMax, thorough.mpMax);
+}
+
+// A failed warm attempt is retried from the seed once per payload: the paper's walk comes
+// back to a payload it failed at (5.5625 kg, after accepting 5.53125 kg), and there the first
+// seeded attempt's failure stands. A seed that never gives a start leaves the search as it is
+// without one.
+TEST(MaxPayloadSearch, TheSeededRetryIsMadeOncePerPayload) {
+  const LoadedProblem loaded = loadProblemFile(kPaperCase);
+  PayloadSearchOptions options = payloadSearchOptionsFrom(loaded.project.solver);
+  const double unseeded = findMaxPayload(loaded.problem, options).mpMax;
+  std::vector<double> seededAt;  // kg
+  options.solve.seed = [&](const OptimalControlProblem& p, const OcpResult*, double, const std::atomic<bool>*) {
+    seededAt.push_back(p.mp);
+    Seed none;
+    none.outcome = Seed::Outcome::Failed;
+    none.message = "no start";
+    return none;
+  };
+  std::vector<double> failedAt;  // kg, of the warm attempts (a seeded one without a start solves nothing)
+  options.onTried = [&](const OcpResult& r, bool ok) {
+    if (!ok && r.bvp.nodes() > 0) failedAt.push_back(r.problem.mp);
+  };
+  const PayloadSearchResult result = findMaxPayload(loaded.problem, options);
+  EXPECT_EQ(result.mpMax, unseeded);
+  std::vector<double> distinct = seededAt;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  EXPECT_EQ(distinct.size(), seededAt.size());
+  std::vector<double> failedDistinct = failedAt;
+  std::sort(failedDistinct.begin(), failedDistinct.end());
+  failedDistinct.erase(std::unique(failedDistinct.begin(), failedDistinct.end()), failedDistinct.end());
+  ASSERT_LT(failedDistinct.size(), failedAt.size());  // some payload failed twice
+  EXPECT_EQ(seededAt.size(), failedDistinct.size());   // one seeded attempt per failed payload
 }
 
 // The paper's formulation at tf = 1.4 s: the fail-fast search stops at 7.06 kg without
