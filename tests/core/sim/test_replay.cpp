@@ -1,6 +1,6 @@
 // Open-loop replay of the paper's solutions: the torque profile alone, applied to the
 // arm's forward dynamics, must take it from X0 to Xf along the BVP trajectory.
-#include "tests/core/shooting/PaperCase.hpp"
+#include "tests/core/bvp/PaperCase.hpp"
 
 #include "core/ocp/HamiltonianSystem.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"

@@ -1,6 +1,6 @@
 // Multiple shooting against collocation on the paper's two-link case: the same extremal
 // at mp = 4 kg, W2 = 0.05, and the same maximum payload.
-#include "PaperCase.hpp"
+#include "tests/core/bvp/PaperCase.hpp"
 
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "core/ocp/OcpSolver.hpp"
