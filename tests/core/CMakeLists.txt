@@ -1,4 +1,5 @@
 # One test executable per core area, each listed in its own folder.
+add_subdirectory(base)
 add_subdirectory(model)
 add_subdirectory(dynamics)
 add_subdirectory(bvp)

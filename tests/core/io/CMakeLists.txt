@@ -2,9 +2,8 @@ payload_add_gtest(core_io_tests core
   test_project.cpp
   test_shipped_models.cpp
 )
-# Size, joint, link and vertex caps and the fuzz findings turned into tests.
+# The fuzz findings turned into tests, and bad project fields.
 payload_add_gtest(core_input_tests core
-  test_input_limits.cpp
   test_fuzz_regressions.cpp
   test_bad_fields.cpp
 )
