@@ -1,4 +1,5 @@
-# One test executable per core area, each listed in its own folder.
+# Each folder holds the tests of the core area of its name; cancel_and_caps/ is the one folder
+# of no single area: cancellation and caps across bvp, ocp and direct (label threads).
 add_subdirectory(base)
 add_subdirectory(model)
 add_subdirectory(dynamics)
@@ -7,7 +8,7 @@ add_subdirectory(io)
 add_subdirectory(ocp)
 add_subdirectory(sim)
 add_subdirectory(direct)
-add_subdirectory(fault)
+add_subdirectory(cancel_and_caps)
 
 # The include graph of core/ against the layers of docs/architecture.md (label layering): a
 # forbidden #include fails naming the file, the line and the edge. The second test runs the

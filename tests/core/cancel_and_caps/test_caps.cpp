@@ -3,7 +3,7 @@
 // optimal-control solve (collocation and multiple shooting), the time cap of the payload
 // search and of the direct limit; and a non-finite value in the problem (a NaN link mass,
 // a NaN motor) ends each of them cleanly, with a reason, instead of a hang or a throw.
-#include "tests/core/fault/Canceller.hpp"
+#include "tests/core/cancel_and_caps/Canceller.hpp"
 
 #include "core/direct/DirectLimit.hpp"
 #include "core/io/Project.hpp"

@@ -67,7 +67,7 @@ class Canceller {
   std::thread thread_;
 };
 
-// Sanitizer builds run slower by about this factor (set by tests/core/fault/CMakeLists.txt).
+// Sanitizer builds run slower by about this factor (set by tests/core/cancel_and_caps/CMakeLists.txt).
 #ifndef PAYLOAD_TIME_FACTOR
 #define PAYLOAD_TIME_FACTOR 1
 #endif

@@ -1,6 +1,8 @@
-# Fault tolerance (docs/reliability.md): cancellation latency from every phase, the caps of the
-# project's solver settings, non-finite values. Labels: core, and threads (these tests
-# cancel from a second thread; the tsan preset runs that label).
+# Cancellation and caps (docs/reliability.md, "Cancellation and caps"), across the solvers of
+# core/bvp, core/ocp and core/direct as a project's settings drive them: the cancellation
+# latency of every phase, the caps of the solver settings, non-finite values. Labels: core, and
+# threads (these tests cancel from a second thread; the tsan preset runs that label). The
+# executable is core_fault_tests (docs/reliability.md runs it by that name).
 add_executable(core_fault_tests test_cancel_latency.cpp test_caps.cpp)
 target_link_libraries(core_fault_tests PRIVATE payload_core GTest::gtest_main payload_warnings)
 target_compile_definitions(core_fault_tests PRIVATE PAYLOAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,7 +3,7 @@
 // CVODES integration inside multiple shooting, the maximum-payload search and IPOPT. Each
 // scenario would run for seconds if left alone; a second thread sets the flag once the
 // solve is inside the phase, and the test measures from that store to the call returning.
-#include "tests/core/fault/Canceller.hpp"
+#include "tests/core/cancel_and_caps/Canceller.hpp"
 #include "tests/support/LoadProblem.hpp"
 
 #include "core/bvp/BvpProblem.hpp"
