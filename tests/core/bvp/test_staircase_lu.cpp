@@ -10,7 +10,8 @@
 #include <random>
 #include <vector>
 
-namespace payload::bvp {
+using namespace payload::bvp;
+
 namespace {
 
 struct Staircase {
@@ -113,4 +114,3 @@ TEST(StaircaseLu, RefusesSingularAndNonFiniteMatrices) {
 }
 
 }  // namespace
-}  // namespace payload::bvp

@@ -15,12 +15,13 @@
 #include <string>
 #include <vector>
 
-namespace payload {
+using namespace payload;
+
 namespace {
 
-using testing::directLimit;
-using testing::exactSearch;
-using testing::tolerance;
+using payload::testing::directLimit;
+using payload::testing::exactSearch;
+using payload::testing::tolerance;
 
 constexpr const char* kPaper = "models/twolink/twolink.json";
 
@@ -79,7 +80,7 @@ TEST(CertifiedSearch, RandomTwoLinkTasksMeetTheDirectLimit) {
     const double mpLimit = directLimit(p, r.final().get(), nullptr, true);
     ASSERT_TRUE(std::isfinite(mpLimit)) << name << ": not reachable";
     ASSERT_TRUE(r.found) << name << ": " << r.message;
-    const std::string mismatch = testing::limitMismatch(r, mpLimit, o);
+    const std::string mismatch = payload::testing::limitMismatch(r, mpLimit, o);
     EXPECT_EQ(mismatch, "") << name << ": " << r.searchEndEvidence;
     if (mismatch.empty()) ++met;
   }
@@ -87,4 +88,3 @@ TEST(CertifiedSearch, RandomTwoLinkTasksMeetTheDirectLimit) {
 }
 
 }  // namespace
-}  // namespace payload

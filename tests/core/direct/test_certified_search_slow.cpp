@@ -17,12 +17,13 @@
 #include <string>
 #include <vector>
 
-namespace payload {
+using namespace payload;
+
 namespace {
 
-using testing::directLimit;
-using testing::exactSearch;
-using testing::tolerance;
+using payload::testing::directLimit;
+using payload::testing::exactSearch;
+using payload::testing::tolerance;
 
 // The PUMA 560's waist–shoulder–elbow move with the wrist turning (models/puma560), at
 // tf = 1.5 s (the project's) and 2 s: the exact search reaches the direct limit at both
@@ -108,7 +109,7 @@ TEST(CertifiedSearchSlow, RandomThreeLinkTasksMeetTheDirectLimit) {
     ++reachable;
     ASSERT_TRUE(r.found) << name << ": " << r.status << ", " << r.message;
     EXPECT_NE(r.status, "infeasible") << name;
-    const std::string mismatch = testing::limitMismatch(r, mpLimit, o);
+    const std::string mismatch = payload::testing::limitMismatch(r, mpLimit, o);
     EXPECT_EQ(mismatch, "") << name << ": " << r.searchEndEvidence;
     if (mismatch.empty()) ++met;
     std::printf("%s: exact %.4f kg (%s, %d solves, %.2f s), limit %.4f kg (%.2f s)\n", name.c_str(), r.mpMax,
@@ -120,4 +121,3 @@ TEST(CertifiedSearchSlow, RandomThreeLinkTasksMeetTheDirectLimit) {
 }
 
 }  // namespace
-}  // namespace payload

@@ -18,7 +18,8 @@
 #include <set>
 #include <string>
 
-namespace payload {
+using namespace payload;
+
 namespace {
 
 constexpr const char* kPaper = "models/twolink/twolink.json";
@@ -40,7 +41,7 @@ Eigen::VectorXd trialPoint(direct::HermiteSimpsonNlp& nlp, const OptimalControlP
 }
 
 TEST(DirectTranscription, JacobianMatchesCentralDifferences) {
-  const OptimalControlProblem p = testing::loadProblem(kPaper);
+  const OptimalControlProblem p = payload::testing::loadProblem(kPaper);
   const int N = 4;
   const direct::WarmStart g = direct::inverseDynamicsGuess(p, 0.0, 2 * N + 1);
   Eigen::MatrixXd guess(3 * p.dof(), 2 * N + 1);
@@ -78,7 +79,7 @@ TEST(DirectTranscription, JacobianMatchesCentralDifferences) {
 }
 
 TEST(DirectTranscription, HessianMatchesDifferencesOfTheJacobian) {
-  const OptimalControlProblem p = testing::loadProblem(kPaper);
+  const OptimalControlProblem p = payload::testing::loadProblem(kPaper);
   const int N = 3;
   const direct::WarmStart g = direct::inverseDynamicsGuess(p, 0.0, 2 * N + 1);
   Eigen::MatrixXd guess(3 * p.dof(), 2 * N + 1);
@@ -127,7 +128,7 @@ direct::LimitOptions coarseOptions() {
 // The limit the arm can carry is no smaller than what any penalty choice of the indirect
 // method finds (Table 3's W2, both formulations), up to the search accuracy e = 0.01 kg.
 TEST(DirectLimit, BoundsEveryIndirectMaximumPayload) {
-  const OptimalControlProblem base = testing::loadProblem(kPaper);
+  const OptimalControlProblem base = payload::testing::loadProblem(kPaper);
   const direct::LimitResult limit = direct::findPayloadLimit(base, coarseOptions());
   ASSERT_TRUE(limit.ok) << limit.message;
   std::vector<direct::SweepJob> jobs;
@@ -138,7 +139,7 @@ TEST(DirectLimit, BoundsEveryIndirectMaximumPayload) {
                           {std::string("weights.W2=") + w2, std::string("solver.costates=\"") + f + "\""});
       direct::SweepJob job;
       job.label = std::string(w2) + " " + f;
-      job.problem = testing::loadProblem(
+      job.problem = payload::testing::loadProblem(
           kPaper, {std::string("weights.W2=") + w2, std::string("solver.costates=\"") + f + "\""});
       job.search = payloadSearchOptionsFrom(project.solver);
       jobs.push_back(job);
@@ -154,7 +155,7 @@ TEST(DirectLimit, BoundsEveryIndirectMaximumPayload) {
 }
 
 TEST(DirectLimit, ConvergesUnderMeshRefinementFromEitherStart) {
-  const OptimalControlProblem p = testing::loadProblem(kPaper);
+  const OptimalControlProblem p = payload::testing::loadProblem(kPaper);
   const direct::LimitResult cold = direct::findPayloadLimit(p, coarseOptions());
   ASSERT_TRUE(cold.ok) << cold.message;
   ASSERT_GE(cold.meshes.size(), 3u);
@@ -188,7 +189,7 @@ TEST(DirectLimit, ConvergesUnderMeshRefinementFromEitherStart) {
 // solution IPOPT's own test crawls at the end of the first mesh; the settled stop ends it
 // sooner with the same mp_limit to a fraction of the tolerance and the defects held.
 TEST(DirectLimit, SettledStopEndsTheCrawlWithTheSameLimit) {
-  const OptimalControlProblem p = testing::loadProblem("models/puma560/puma560.json");
+  const OptimalControlProblem p = payload::testing::loadProblem("models/puma560/puma560.json");
   const PayloadSearchResult indirect = findMaxPayload(p, PayloadSearchOptions{});
   ASSERT_TRUE(indirect.final());
   const direct::WarmStart warm = direct::warmStartFrom(*indirect.final());
@@ -212,9 +213,10 @@ TEST(DirectLimit, SettledStopEndsTheCrawlWithTheSameLimit) {
 
 TEST(DirectLimit, LongerTaskCarriesMore) {
   // Independent of any number we computed: more time for the same move cannot lower the limit.
-  const direct::LimitResult one = direct::findPayloadLimit(testing::loadProblem(kPaper), coarseOptions());
+  const direct::LimitResult one =
+      direct::findPayloadLimit(payload::testing::loadProblem(kPaper), coarseOptions());
   const direct::LimitResult longer =
-      direct::findPayloadLimit(testing::loadProblem(kPaper, {"task.tf=1.2"}), coarseOptions());
+      direct::findPayloadLimit(payload::testing::loadProblem(kPaper, {"task.tf=1.2"}), coarseOptions());
   ASSERT_TRUE(one.ok && longer.ok);
   EXPECT_GT(longer.mpLimit, one.mpLimit);
 }
@@ -223,7 +225,7 @@ TEST(DirectLimit, LongerTaskCarriesMore) {
 // set below what the unconstrained limit's motion uses, the constrained motion stays inside
 // them at every collocation point and carries less.
 TEST(DirectLimit, EnforcesTheUrdfSpeedAndEffortLimits) {
-  const OptimalControlProblem free = testing::loadProblem(kPaper);
+  const OptimalControlProblem free = payload::testing::loadProblem(kPaper);
   direct::LimitOptions options;
   options.maxRefinements = 0;  // one 20-interval mesh: the bounds hold on any mesh
   const direct::LimitResult unconstrained = direct::findPayloadLimit(free, options);
@@ -262,7 +264,7 @@ TEST(DirectLimit, CancelStopsAtOnce) {
   std::atomic<bool> cancel{true};
   direct::LimitOptions o = coarseOptions();
   o.cancel = &cancel;
-  const direct::LimitResult r = direct::findPayloadLimit(testing::loadProblem(kPaper), o);
+  const direct::LimitResult r = direct::findPayloadLimit(payload::testing::loadProblem(kPaper), o);
   EXPECT_EQ(r.status, "cancelled");
   EXPECT_FALSE(r.ok);
   EXPECT_LE(r.iterations, 1);
@@ -274,7 +276,7 @@ TEST(ParameterSweep, ParallelEqualsSerialExactly) {
     const std::vector<std::string> overrides = {std::string("weights.W2=") + w2};
     const Project project = loadProjectFile(std::string(PAYLOAD_SOURCE_DIR) + "/" + kPaper, overrides);
     direct::SweepJob job;
-    job.problem = testing::loadProblem(kPaper, overrides);
+    job.problem = payload::testing::loadProblem(kPaper, overrides);
     job.search = payloadSearchOptionsFrom(project.solver);
     jobs.push_back(job);
   }
@@ -308,4 +310,3 @@ TEST(ParameterSweep, ParallelForRunsEachIndexOnceAndRethrows) {
 }
 
 }  // namespace
-}  // namespace payload

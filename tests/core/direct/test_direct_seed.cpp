@@ -18,7 +18,8 @@
 #include <string>
 #include <vector>
 
-namespace payload {
+using namespace payload;
+
 namespace {
 
 constexpr const char* kPaper = "models/twolink/twolink.json";
@@ -51,7 +52,7 @@ Eigen::VectorXd bentPoint(const direct::HermiteSimpsonNlp& nlp, const OptimalCon
 // the gradient plus λᵀ times the (separately tested) constraint Jacobian. mp is fixed in this
 // mode: its row and column are not compared.
 TEST(DirectSeed, RunningCostDerivativesMatchDifferences) {
-  OptimalControlProblem p = testing::loadProblem(kPaper, {"weights.W1=0.3", "weights.W2=0.05"});
+  OptimalControlProblem p = payload::testing::loadProblem(kPaper, {"weights.W1=0.3", "weights.W2=0.05"});
   p.mp = 2.0;  // kg
   const int N = 3;
   direct::HermiteSimpsonNlp nlp = runningCostNlp(p, N);
@@ -108,7 +109,7 @@ TEST(DirectSeed, RunningCostDerivativesMatchDifferences) {
 // indirect solution of the same problem (exact costates, mp = 4 kg: both motors saturate part
 // of the time), at tol 1e-5. The states and costates converge to it as the mesh is refined.
 TEST(DirectSeed, CostatesMatchTheConvergedIndirectCostates) {
-  const OptimalControlProblem p = testing::loadProblem(kPaper, {"solver.costates=\"exact\""});
+  const OptimalControlProblem p = payload::testing::loadProblem(kPaper, {"solver.costates=\"exact\""});
   OcpSolveOptions o;
   o.tol = 1e-5;
   const OcpResult indirect = solveOcp(p, o);
@@ -147,7 +148,7 @@ TEST(DirectSeed, CostatesMatchTheConvergedIndirectCostates) {
 // independent path) also reaches.
 TEST(DirectSeed, ConvergesWhereTheColdStartFails) {
   const OptimalControlProblem p =
-      testing::loadProblem(kPaper, {"task.tf=3", "solver.costates=\"exact\"", "payload.mp=4"});
+      payload::testing::loadProblem(kPaper, {"task.tf=3", "solver.costates=\"exact\"", "payload.mp=4"});
   OcpSolveOptions cold;
   cold.continuation = false;
   const OcpResult failed = solveOcp(p, cold);
@@ -216,4 +217,3 @@ TEST(DirectSeed, CancelStopsTheSeededAttempt) {
 }
 
 }  // namespace
-}  // namespace payload

@@ -26,7 +26,8 @@
 #include <string>
 #include <vector>
 
-namespace payload {
+using namespace payload;
+
 namespace {
 
 struct CsvColumns {
@@ -54,7 +55,7 @@ CsvColumns readCsv(const std::string& text, int n) {
 }
 
 TEST(LimitReplayKdl, ExportedTrajectoryReplaysThroughKdlAndAgreesWithTheReportedReplay) {
-  const OptimalControlProblem p = testing::loadProblem("models/twolink/twolink.json");
+  const OptimalControlProblem p = payload::testing::loadProblem("models/twolink/twolink.json");
   const int n = p.dof();
   for (const Joint& j : p.model->joints) ASSERT_EQ(j.armature, 0.0) << "KDL has no rotor inertia";
   ASSERT_EQ(p.gravityScale, 1.0);
@@ -69,8 +70,8 @@ TEST(LimitReplayKdl, ExportedTrajectoryReplaysThroughKdlAndAgreesWithTheReported
   ASSERT_GT(csv.t.size(), 4u * limit.intervals);
 
   // KDL at mp_limit; RK4 with 2 steps between rows, torque linear between rows.
-  const KDL::Chain chain = testing::toKdlChain(*p.model, limit.mpLimit);
-  KDL::ChainDynParam dyn(chain, testing::toKdl(p.model->gravity));
+  const KDL::Chain chain = payload::testing::toKdlChain(*p.model, limit.mpLimit);
+  KDL::ChainDynParam dyn(chain, payload::testing::toKdl(p.model->gravity));
   KDL::JntArray qk(n), qdk(n), c(n), g(n);
   KDL::JntSpaceInertiaMatrix M(n);
   auto f = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
@@ -126,7 +127,7 @@ TEST(LimitReplayKdl, ExportedTrajectoryReplaysThroughKdlAndAgreesWithTheReported
 }
 
 TEST(LimitReplayKdl, CsvTorqueIsTheHermiteSimpsonQuadraticUnclipped) {
-  const OptimalControlProblem p = testing::loadProblem("models/twolink/twolink.json");
+  const OptimalControlProblem p = payload::testing::loadProblem("models/twolink/twolink.json");
   direct::LimitOptions o;
   o.intervals = 20;
   o.maxRefinements = 0;
@@ -151,4 +152,3 @@ TEST(LimitReplayKdl, CsvTorqueIsTheHermiteSimpsonQuadraticUnclipped) {
 }
 
 }  // namespace
-}  // namespace payload

@@ -17,7 +17,8 @@
 #include <sstream>
 #include <vector>
 
-namespace payload {
+using namespace payload;
+
 namespace {
 
 constexpr const char* kPaper = "models/twolink/twolink.json";
@@ -30,7 +31,7 @@ struct Solved {
 const Solved& paperLimit() {
   static const Solved s = [] {
     Solved out;
-    out.problem = testing::loadProblem(kPaper);
+    out.problem = payload::testing::loadProblem(kPaper);
     direct::LimitOptions o;
     o.intervals = 40;
     o.maxRefinements = 1;  // 40 and 80 intervals
@@ -153,4 +154,3 @@ TEST(LimitTrajectory, CsvHasTheSolveHeaderAndOneRowPerSample) {
 }
 
 }  // namespace
-}  // namespace payload

@@ -13,7 +13,8 @@
 #include <cmath>
 #include <cstdio>
 
-namespace payload {
+using namespace payload;
+
 namespace {
 
 constexpr const char* kPaper = "models/twolink/twolink.json";
@@ -44,7 +45,7 @@ Eigen::VectorXd trialPoint(const direct::HermiteSimpsonNlp& nlp, const OptimalCo
 }
 
 TEST(MeshRefinement, NonUniformTranscriptionMatchesCentralDifferences) {
-  const OptimalControlProblem p = testing::loadProblem(kPaper);
+  const OptimalControlProblem p = payload::testing::loadProblem(kPaper);
   const int N = 4, n = p.dof();
   const Eigen::VectorXd nodes = irregularNodes(p.tf, N);
   direct::HermiteSimpsonNlp nlp(p, nodes, Eigen::MatrixXd::Zero(3 * n, 2 * N + 1), 0.0, nullptr, nullptr);
@@ -138,7 +139,7 @@ struct Reference {
 const Reference& reference() {
   static const Reference r = [] {
     Reference out;
-    out.problem = testing::loadProblem(kPaper);
+    out.problem = payload::testing::loadProblem(kPaper);
     direct::LimitOptions o;
     o.intervals = 20;
     o.maxRefinements = 0;
@@ -199,4 +200,3 @@ TEST(MeshRefinement, MultiplierWarmStartCutsIterations) {
 }
 
 }  // namespace
-}  // namespace payload
