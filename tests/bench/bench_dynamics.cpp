@@ -9,9 +9,9 @@
 
 #include <random>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 struct State {
   Eigen::VectorXd q, qd, U, lambda2;

@@ -12,9 +12,9 @@
 #include <functional>
 #include <numbers>
 
-namespace {
-
 using namespace payload::bvp;
+
+namespace {
 
 // y'' = −y, y(0) = 0, y(π/2) = 1: y = sin t.
 class Harmonic : public BvpProblem {

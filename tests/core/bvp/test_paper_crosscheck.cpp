@@ -9,9 +9,10 @@
 
 #include <cmath>
 
+using namespace payload;
+
 namespace {
 
-using namespace payload;
 using payload::shootingtest::loadPaperCase;
 
 struct Deviation {

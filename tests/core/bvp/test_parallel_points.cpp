@@ -15,9 +15,9 @@
 #include <thread>
 #include <vector>
 
-namespace {
-
 using namespace payload::bvp;
+
+namespace {
 
 // ε y'' = 1 − y' − 2y², y(0) = 0, y(1) = 0.5: a nonlinear boundary layer that needs mesh
 // refinement and several Newton steps (y1 = y, y2 = y'). `throwAfter` makes the clone (not

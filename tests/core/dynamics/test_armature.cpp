@@ -8,9 +8,9 @@
 
 #include <random>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 RobotModel puma(bool withRotors) {
   RobotModel model = loadUrdfFile(std::string(PAYLOAD_SOURCE_DIR) + "/models/puma560/puma560.urdf");

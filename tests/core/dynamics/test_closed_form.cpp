@@ -12,9 +12,9 @@
 
 #include <random>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 double maxAbs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
 

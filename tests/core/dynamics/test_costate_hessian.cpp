@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 TEST(CostateHessian, ForwardOverReverseEqualsSecondOrderForwardMode) {
   const std::vector<std::pair<std::string, RobotModel>> arms = {

@@ -8,9 +8,9 @@
 #include <functional>
 #include <random>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 // ‖a − b‖max ≤ tol · max(1, ‖b‖max).
 ::testing::AssertionResult closeRelative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double tol) {

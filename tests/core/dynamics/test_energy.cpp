@@ -17,9 +17,9 @@
 #include <iomanip>
 #include <sstream>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 struct Arm {
   const RobotModel* model;

@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 struct State {
   Eigen::VectorXd q, qd, U, lambda2;

@@ -12,9 +12,9 @@
 
 #include <random>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 using payload::testing::toKdl;  // tests/support/KdlChain.hpp
 using payload::testing::toKdlChain;

@@ -10,6 +10,8 @@
 #include <atomic>
 #include <cstddef>
 
+using namespace payload;
+
 namespace {
 std::atomic<long> allocations{0};
 }
@@ -36,8 +38,6 @@ void free(void* p) { __libc_free(p); }
 }
 
 namespace {
-
-using namespace payload;
 
 void expectNoAllocation(const RobotModel& model) {
   const int n = model.dof();

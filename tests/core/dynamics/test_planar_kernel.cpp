@@ -20,9 +20,9 @@
 #include <string>
 #include <vector>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 // A chain of n revolute joints whose axes are all parallel after the placements: joint 0's
 // axis and placement are random; joint i's placement is random and its axis is ± the

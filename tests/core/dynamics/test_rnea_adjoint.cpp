@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 struct Case {
   std::string name;

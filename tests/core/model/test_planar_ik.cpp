@@ -14,9 +14,9 @@
 #include <cmath>
 #include <random>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 std::string modelPath(const std::string& relative) {
   return std::string(PAYLOAD_SOURCE_DIR) + "/models/" + relative;

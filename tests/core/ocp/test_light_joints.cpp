@@ -12,9 +12,9 @@
 
 #include <string>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 std::string model(const char* path) { return std::string(PAYLOAD_SOURCE_DIR) + "/" + path; }
 

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 const std::string kPaperCase = std::string(PAYLOAD_SOURCE_DIR) + "/models/twolink/twolink.json";
 

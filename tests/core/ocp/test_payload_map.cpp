@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 constexpr double kPi = std::numbers::pi;
 

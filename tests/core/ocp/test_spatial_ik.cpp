@@ -12,9 +12,9 @@
 
 #include <random>
 
-namespace {
-
 using namespace payload;
+
+namespace {
 
 Eigen::Vector3d payloadByHand(const RobotModel& model, const Eigen::VectorXd& q) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();

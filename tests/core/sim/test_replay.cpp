@@ -11,9 +11,10 @@
 
 #include <cstdlib>
 
+using namespace payload;
+
 namespace {
 
-using namespace payload;
 using payload::shootingtest::loadPaperCase;
 
 void expectReplayWithin(const OcpResult& result, double bound, const char* what) {
