@@ -1,6 +1,6 @@
 #pragma once
 
-// No lost work (issue 8, item 4): while the window's project has unsaved edits, it is
+// No lost work: while the window's project has unsaved edits, it is
 // written to a recovery file every 30 s of change (the timer starts at the first unsaved
 // change after a save or an autosave). The file is removed when the project is saved, when
 // another project is opened and at a clean exit. When a start finds a recovery file that is

@@ -47,7 +47,7 @@ set_tests_properties(cli.solve.bad_key_message PROPERTIES LABELS app PASS_REGULA
 add_test(NAME cli.solve.csv COMMAND payload-cli solve ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --csv ${CMAKE_CURRENT_BINARY_DIR}/paper_mp4.csv --samples 11)
 set_tests_properties(cli.solve.csv PROPERTIES LABELS app PASS_REGULAR_EXPRESSION "wrote .*paper_mp4.csv \\(11 samples\\)")
 
-# Multiple shooting on the paper's case, with the open-loop replay figures in the JSON (issue 5).
+# Multiple shooting on the paper's case, with the open-loop replay figures in the JSON.
 add_test(NAME cli.maxpayload.shooting COMMAND payload-cli maxpayload ${PROJECT_SOURCE_DIR}/models/twolink/twolink.json --set solver.method=shooting --json)
 set_tests_properties(cli.maxpayload.shooting PROPERTIES LABELS "app;shooting" PASS_REGULAR_EXPRESSION "\"mp_max\":5\\.5[0-6].*\"replay_terminal_error\"")
 

@@ -1,4 +1,4 @@
-// No lost work: an edited, unsaved project survives kill -9 (issue 8, item 4). A child
+// No lost work: an edited, unsaved project survives kill -9. A child
 // process (recovery_child: the real MainWindow and Autosave) opens a copy of the paper's
 // project, edits tf and mp in the parameter panel, and is killed with SIGKILL once the
 // autosave has written its recovery file; a second start restores the recovery, and the

@@ -27,7 +27,7 @@ endif()
 target_compile_definitions(studio_search PRIVATE PAYLOAD_CLI="$<TARGET_FILE:payload-cli>")
 add_dependencies(studio_search payload-cli)
 payload_add_qtest(studio_extras test_studio_extras.cpp)
-# The trade-off explorer (issue 7): sweep panel against core's search, cancel, click, limit overlay.
+# The trade-off explorer: sweep panel against core's search, cancel, click, limit overlay.
 payload_add_qtest(studio_sweep test_studio_sweep.cpp)
 set_tests_properties(widgets.studio_sweep PROPERTIES TIMEOUT 600)
 # The payload-map dock: its values against core's map, its CSV against payload-cli map's,

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace payload::shootingtest {
+namespace payload::bvptest {
 
 struct PaperCase {
   Project project;
@@ -39,4 +39,4 @@ inline PaperCase loadPaperCase(const std::vector<std::string>& overrides = {},
   return out;
 }
 
-}  // namespace payload::shootingtest
+}  // namespace payload::bvptest

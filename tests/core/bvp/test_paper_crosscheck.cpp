@@ -13,7 +13,7 @@ using namespace payload;
 
 namespace {
 
-using payload::shootingtest::loadPaperCase;
+using payload::bvptest::loadPaperCase;
 
 struct Deviation {
   double q = 0.0, qd = 0.0;

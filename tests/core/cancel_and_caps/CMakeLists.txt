@@ -12,7 +12,7 @@ gtest_discover_tests(core_fault_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 6
 # unquoted into set_tests_properties, where it splits, and keeps only the first label).
 set_property(DIRECTORY APPEND PROPERTY LABELS threads)
 # Under a sanitizer everything runs slower (ASan ≈ 2–3×, TSan ≈ 5–15×): the 50 ms
-# cancellation bound and the cap overrun are scaled by this factor there.
+# cancellation bound is scaled by this factor there.
 if(PAYLOAD_SANITIZE MATCHES "thread")
   target_compile_definitions(core_fault_tests PRIVATE PAYLOAD_TIME_FACTOR=10)
 elseif(PAYLOAD_SANITIZE)

@@ -1,4 +1,4 @@
-// Cancellation is honoured within 50 ms from every phase of every solve (issue 8, item 3):
+// Cancellation is honoured within 50 ms from every phase of every solve:
 // the continuation driver of solveOcp, Newton inside collocation, mesh refinement, the
 // CVODES integration inside multiple shooting, the maximum-payload search and IPOPT. Each
 // scenario would run for seconds if left alone; a second thread sets the flag once the

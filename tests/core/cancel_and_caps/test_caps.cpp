@@ -1,9 +1,8 @@
 // Every solve ends on the caps of the project's solver settings with the status that names
-// the cap (issue 8, item 3): the Newton cap, the node cap and the wall-time cap of one
+// the cap: the Newton cap, the node cap and the wall-time cap of one
 // optimal-control solve (collocation and multiple shooting), the time cap of the payload
 // search and of the direct limit; and a non-finite value in the problem (a NaN link mass,
 // a NaN motor) ends each of them cleanly, with a reason, instead of a hang or a throw.
-#include "tests/core/cancel_and_caps/Canceller.hpp"
 
 #include "core/direct/DirectLimit.hpp"
 #include "core/io/Project.hpp"

@@ -15,7 +15,7 @@ using namespace payload;
 
 namespace {
 
-using payload::shootingtest::loadPaperCase;
+using payload::bvptest::loadPaperCase;
 
 void expectReplayWithin(const OcpResult& result, double bound, const char* what) {
   ASSERT_TRUE(result.converged()) << what << ": " << result.bvp.message;
