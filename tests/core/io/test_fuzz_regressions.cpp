@@ -4,6 +4,8 @@
 // tests/core/model/test_fuzz_regressions.cpp.
 #include "core/io/Project.hpp"
 
+#include "tests/support/RegressionInput.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -12,14 +14,6 @@
 #include <vector>
 
 namespace {
-
-std::string regression(const std::string& name) {
-  std::ifstream in(std::string(PAYLOAD_SOURCE_DIR) + "/tests/fuzz/regressions/" + name, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  EXPECT_FALSE(text.str().empty()) << name;
-  return text.str();
-}
 
 const char* kProject = R"({
   "schema": 1,
@@ -66,7 +60,7 @@ TEST(FuzzRegression, NumberOverflowIsInvalidJsonNotACrash) {
   };
   EXPECT_EQ(error(R"({"schema": 1e400})"),
             "p.json: not valid JSON: [json.exception.out_of_range.406] number overflow parsing '1e400'");
-  const std::string saved = regression("project/crash-number-overflow.json");
+  const std::string saved = payload::testing::regressionInput("project/crash-number-overflow.json");
   EXPECT_EQ(error(saved.substr(0, saved.find("\n%%\n"))).rfind("p.json: not valid JSON: ", 0), 0u);
   // Through --set the same text is taken as a string, and refused by type.
   EXPECT_EQ(projectError({"task.tf=1e400"}), "p.json: task.tf: must be a number");
@@ -84,7 +78,7 @@ TEST(FuzzRegression, SetTextThatIsNotUtf8IsRefused) {
   const payload::Project p = payload::loadProjectString(kProject, "", {"name=Café ∆ 𝛌"}, "p.json");
   EXPECT_EQ(p.name, "Café ∆ 𝛌");
   EXPECT_EQ(payload::loadProjectString(payload::projectToJson(p), "", {}, "again.json").name, p.name);
-  const std::string saved = regression("project/crash-not-utf8-motor-name.json");
+  const std::string saved = payload::testing::regressionInput("project/crash-not-utf8-motor-name.json");
   const auto split = saved.find("\n%%\n");
   ASSERT_NE(split, std::string::npos);
   std::vector<std::string> overrides;

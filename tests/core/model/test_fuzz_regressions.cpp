@@ -9,6 +9,8 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include "tests/support/RegressionInput.hpp"
+
 #include <gtest/gtest.h>
 #include <assimp/Importer.hpp>
 
@@ -20,14 +22,6 @@
 #include <vector>
 
 namespace {
-
-std::string regression(const std::string& name) {
-  std::ifstream in(std::string(PAYLOAD_SOURCE_DIR) + "/tests/fuzz/regressions/" + name, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  EXPECT_FALSE(text.str().empty()) << name;
-  return text.str();
-}
 
 // The text of a saved DAE input without its first line, bytes of 0x80 and above as 'x': inputs
 // saved before finding 17 hold stray non-UTF-8 bytes, now refused first; the cleaned copy still
@@ -89,7 +83,7 @@ TEST(FuzzRegression, JointLoopIsAnErrorNotALeakOrAHang) {
   EXPECT_NE(message.find("is its own ancestor"), std::string::npos) << message;
   EXPECT_NE(message.find("closes a loop; a URDF must be a tree"), std::string::npos) << message;
   // The input the fuzzer saved (the PUMA 560 with joint2's child set to its parent link1).
-  EXPECT_NE(urdfError(regression("urdf/leak-self-loop-joint.urdf"))
+  EXPECT_NE(urdfError(payload::testing::regressionInput("urdf/leak-self-loop-joint.urdf"))
                 .find("link 'link1' is the child of two joints ('joint1' and 'joint2')"),
             std::string::npos);
 }
@@ -125,7 +119,7 @@ TEST(FuzzRegression, UrdfThatIsNotUtf8IsRefusedUnlessItDeclaresAnEncoding) {
 // malformed (a line "v3" among the vertices). STL is now read by core/model/MeshStl: an error
 // naming the facet, nothing leaked.
 TEST(FuzzRegression, MalformedAsciiStlIsAnErrorWithoutAssimp) {
-  const std::string saved = regression("mesh/leak-assimp-ascii-stl.stl.txt");
+  const std::string saved = payload::testing::regressionInput("mesh/leak-assimp-ascii-stl.stl.txt");
   const std::string stl = saved.substr(saved.find('\n') + 1);
   std::string error;
   const payload::TriangleMesh mesh = payload::readMeshBuffer(stl, "stl", Eigen::Vector3d::Ones(), &error);
@@ -176,13 +170,13 @@ TEST(FuzzRegression, MalformedAsciiStlIsAnErrorWithoutAssimp) {
 // fuzz_mesh (leak): Assimp 5.2's Collada importer leaks its node tree when a number list does
 // not parse (<matrix>1 0vertex 0 1 …</matrix>). Such files are refused before Assimp runs.
 TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
-  const std::string saved = regression("mesh/leak-assimp-dae-bad-matrix.dae.txt");
+  const std::string saved = payload::testing::regressionInput("mesh/leak-assimp-dae-bad-matrix.dae.txt");
   const std::string dae = saved.substr(saved.find('\n') + 1);
   std::string error;
   EXPECT_TRUE(payload::readMeshBuffer(dae, "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
   EXPECT_EQ(error, "DAE: <matrix> holds '0vertex', not a finite number");
   // The corpus tetrahedron it came from (the matrix moves it 0.5 m along x) still loads.
-  const std::string good = regression("../corpus/mesh/tetra.dae.txt");
+  const std::string good = payload::testing::regressionInput("../corpus/mesh/tetra.dae.txt");
   error.clear();
   const payload::TriangleMesh mesh =
       payload::readMeshBuffer(good.substr(good.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error);
@@ -197,20 +191,20 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
             0u);
   EXPECT_EQ(error, "DAE: <float_array> holds 'nan', not a finite number");
   // A second leak of the same importer: the scene instanced by the file is not defined.
-  const std::string unresolved = regression("mesh/leak-assimp-dae-unresolved-scene.dae.txt");
+  const std::string unresolved = payload::testing::regressionInput("mesh/leak-assimp-dae-unresolved-scene.dae.txt");
   EXPECT_TRUE(payload::readMeshBuffer(unresolved.substr(unresolved.find('\n') + 1), "dae",
                                       Eigen::Vector3d::Ones(), &error)
                   .vertices.empty());
   EXPECT_EQ(error, "DAE: <instance_visual_scene> refers to '#scene', which is not defined");
   // A third: the scene's instance has no url at all.
-  const std::string noUrl = regression("mesh/leak-assimp-dae-instance-without-url.dae.txt");
+  const std::string noUrl = payload::testing::regressionInput("mesh/leak-assimp-dae-instance-without-url.dae.txt");
   EXPECT_TRUE(
       payload::readMeshBuffer(noUrl.substr(noUrl.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
           .vertices.empty());
   EXPECT_EQ(error, "DAE: not UTF-8 text (byte 1235)");  // refused first since finding 17
   EXPECT_EQ(payload::daeProblem(asciiDae(noUrl)), "DAE: <instance_visual_scene> has no url attribute");
   // fuzz_mesh (crash, SEGV in Assimp): a <float_array> without its count attribute.
-  const std::string noCount = regression("mesh/crash-assimp-dae-float-array-without-count.dae.txt");
+  const std::string noCount = payload::testing::regressionInput("mesh/crash-assimp-dae-float-array-without-count.dae.txt");
   EXPECT_TRUE(
       payload::readMeshBuffer(noCount.substr(noCount.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
           .vertices.empty());
@@ -225,12 +219,12 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
                   .vertices.empty());
   EXPECT_EQ(error, "DAE: <float_array> count=\"3\" does not match its 2 values");
   // fuzz_mesh (leaks): a 15-value <matrix>; an instance url not of the form "#id".
-  const std::string shortMatrix = regression("mesh/leak-assimp-dae-matrix-15-values.dae.txt");
+  const std::string shortMatrix = payload::testing::regressionInput("mesh/leak-assimp-dae-matrix-15-values.dae.txt");
   EXPECT_TRUE(payload::readMeshBuffer(shortMatrix.substr(shortMatrix.find('\n') + 1), "dae",
                                       Eigen::Vector3d::Ones(), &error)
                   .vertices.empty());
   EXPECT_EQ(error, "DAE: <matrix> needs 16 numbers, has 15");
-  const std::string external = regression("mesh/leak-assimp-dae-url-not-local.dae.txt");
+  const std::string external = payload::testing::regressionInput("mesh/leak-assimp-dae-url-not-local.dae.txt");
   EXPECT_TRUE(payload::readMeshBuffer(external.substr(external.find('\n') + 1), "dae",
                                       Eigen::Vector3d::Ones(), &error)
                   .vertices.empty());
@@ -247,7 +241,7 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
 // not, and Assimp then sizes its index buffers from garbage. An '&' that is not an XML entity
 // is refused before either parser runs.
 TEST(FuzzRegression, DaeWithAnUnknownEntityIsRefusedBeforeAssimp) {
-  const std::string saved = regression("mesh/oom-assimp-dae-unknown-entity-in-p.dae.txt");
+  const std::string saved = payload::testing::regressionInput("mesh/oom-assimp-dae-unknown-entity-in-p.dae.txt");
   EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"),
             "DAE: '&2 1 2 3</p>…' is not an XML entity (write & as &amp;)");
   // The five entities and character references are still fine.
@@ -262,7 +256,7 @@ TEST(FuzzRegression, DaeWithAnUnknownEntityIsRefusedBeforeAssimp) {
 // the first lines). Assimp 5.2 throws "vertex index out of range" and leaks what it had
 // built. Every face index is checked against the vertices declared so far, before Assimp.
 TEST(FuzzRegression, ObjFaceBeforeItsVerticesIsRefusedBeforeAssimp) {
-  const std::string saved = regression("mesh/leak-assimp-obj-face-before-vertices.obj.txt");
+  const std::string saved = payload::testing::regressionInput("mesh/leak-assimp-obj-face-before-vertices.obj.txt");
   std::string error;
   EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "obj"),
             "OBJ: line 2: face vertex '1' is not one of the 0 vertices declared before it");
@@ -284,7 +278,7 @@ TEST(FuzzRegression, ObjFaceBeforeItsVerticesIsRefusedBeforeAssimp) {
 // LeakSanitizer with fuzz_mesh before this check). Libraries must sit directly in <COLLADA>,
 // ids are unique (xs:ID) and at most one such element may lack an id.
 TEST(FuzzRegression, DaeVisualSceneEnteredTwiceIsRefusedBeforeAssimp) {
-  const std::string saved = regression("mesh/leak-assimp-dae-library-inside-visual-scene.dae.txt");
+  const std::string saved = payload::testing::regressionInput("mesh/leak-assimp-dae-library-inside-visual-scene.dae.txt");
   EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"),
             "DAE: <library_visual_scenes> inside <visual_scene> (libraries belong directly in <COLLADA>)");
   const std::string scene = "<scene><instance_visual_scene url=\"#scene\"/></scene></COLLADA>";
@@ -320,7 +314,7 @@ TEST(FuzzRegression, DaeVisualSceneEnteredTwiceIsRefusedBeforeAssimp) {
 // process aborts (the app would die). Each case below aborted in Assimp before this check (run
 // on Assimp directly); the three accepted ones load.
 TEST(FuzzRegression, DaePrimitiveCountNotMatchingItsListsIsRefusedBeforeAssimp) {
-  const std::string saved = regression("mesh/crash-assimp-dae-triangles-count-without-p.dae.txt");
+  const std::string saved = payload::testing::regressionInput("mesh/crash-assimp-dae-triangles-count-without-p.dae.txt");
   std::string error;
   EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"), "DAE: <triangles> count=\"4\" needs 1 <p>, has 0");
   const std::string head =
@@ -365,7 +359,7 @@ TEST(FuzzRegression, DaePrimitiveCountNotMatchingItsListsIsRefusedBeforeAssimp) 
 // NUL, where TinyXML stops reading and Assimp goes on) are refused, and number lists are split
 // on XML's white space only.
 TEST(FuzzRegression, DaeWithAControlCharacterIsRefusedBeforeAssimp) {
-  const std::string saved = regression("mesh/leak-assimp-dae-form-feed-in-matrix.dae.txt");
+  const std::string saved = payload::testing::regressionInput("mesh/leak-assimp-dae-form-feed-in-matrix.dae.txt");
   const std::string dae = saved.substr(saved.find('\n') + 1);
   ASSERT_EQ(dae.find('\f'), 81u);
   std::string error;
@@ -389,7 +383,7 @@ TEST(FuzzRegression, DaeWithAControlCharacterIsRefusedBeforeAssimp) {
 // memory under fuzz_mesh before this check): "1e0" in a <p>, a <triangles>, <polylist> or <lines>
 // count of 10⁹, a <vcount> summing to 10⁹, an <input> offset of 10⁹.
 TEST(FuzzRegression, DaeIndexListsAndSizesAreCheckedBeforeAssimp) {
-  const std::string saved = regression("mesh/oom-assimp-dae-dot-in-index-list.dae.txt");
+  const std::string saved = payload::testing::regressionInput("mesh/oom-assimp-dae-dot-in-index-list.dae.txt");
   EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"),
             "DAE: not UTF-8 text (byte 93)");  // refused first since finding 17
   EXPECT_EQ(payload::daeProblem(asciiDae(saved)),
@@ -436,7 +430,7 @@ TEST(FuzzRegression, DaeIndexListsAndSizesAreCheckedBeforeAssimp) {
 // bytes after the buffer sent it into strchr. DAE text must be UTF-8 (RFC 3629), checked
 // before any XML parser sees it.
 TEST(FuzzRegression, DaeThatIsNotUtf8IsRefusedBeforeTinyXml) {
-  const std::string saved = regression("mesh/crash-tinyxml-dae-truncated-utf8-at-end.dae.txt");
+  const std::string saved = payload::testing::regressionInput("mesh/crash-tinyxml-dae-truncated-utf8-at-end.dae.txt");
   const std::string dae = saved.substr(saved.find('\n') + 1);
   ASSERT_EQ(static_cast<unsigned char>(dae.back()), 0xC4u);
   std::string error;
