@@ -2,12 +2,22 @@
 
 #include "core/dynamics/WorkspaceImpl.hpp"
 
+#include <stdexcept>
 #include <utility>
 
 namespace payload {
 
+namespace {
+
+std::shared_ptr<const DynamicsModel> present(std::shared_ptr<const DynamicsModel> model) {
+  if (!model) throw std::invalid_argument("DynamicsWorkspace: no DynamicsModel");
+  return model;
+}
+
+}  // namespace
+
 DynamicsWorkspace::DynamicsWorkspace(std::shared_ptr<const DynamicsModel> model)
-    : impl_(std::make_unique<Impl>(std::move(model))) {}
+    : impl_(std::make_unique<Impl>(present(std::move(model)))) {}
 DynamicsWorkspace::DynamicsWorkspace(const RobotModel& model) : DynamicsWorkspace(DynamicsModel::build(model)) {}
 DynamicsWorkspace::~DynamicsWorkspace() = default;
 DynamicsWorkspace::DynamicsWorkspace(DynamicsWorkspace&&) noexcept = default;

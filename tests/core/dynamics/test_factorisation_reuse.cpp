@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <stdexcept>
+
 using namespace payload;
 
 namespace {
@@ -120,6 +123,7 @@ TEST(FactorisationReuse, AWorkspaceKeepsTheModelItWasBuiltFrom) {
   EXPECT_EQ(qddA, halfGravity);
   EXPECT_EQ(qddB, halfGravity);
   EXPECT_EQ(&a.model(), &b.model());
+  EXPECT_THROW(DynamicsWorkspace{std::shared_ptr<const DynamicsModel>()}, std::invalid_argument);
 }
 
 }  // namespace
