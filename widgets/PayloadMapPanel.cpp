@@ -23,6 +23,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <string>
 
 namespace payload::widgets {
 
@@ -384,7 +385,7 @@ bool PayloadMapPanel::run() {
   status_->setText(tr("Mapping %1 × %2 cells (%3 costates, %4 threads)…")
                        .arg(spec.grid.nx)
                        .arg(spec.grid.nz)
-                       .arg(spec.project.solver.costates == CostateFormulation::Exact ? tr("exact") : tr("paper"))
+                       .arg(QString::fromUtf8(std::string(toString(spec.project.solver.costates)).c_str()))
                        .arg(threads));
   return true;
 }
