@@ -26,17 +26,6 @@ using namespace payload::widgets;
 
 namespace {
 
-PayloadSearchOptions searchOptions(const Project& p) {
-  PayloadSearchOptions o;
-  o.mpMin = p.solver.search.mpMin;
-  o.step = p.solver.search.step;
-  o.accuracy = p.solver.search.accuracy;
-  o.epsilon = p.solver.search.epsilon;
-  o.timeCap = p.solver.search.timeCap;
-  o.solve = solveOptionsFrom(p.solver);
-  return o;
-}
-
 // A project value as a label shows it: numbers to 3 digits, arrays joined by commas.
 // digits = 12: a canonical form for comparing (0.0 and [0, 0] are the same W1).
 QString shortValue(const nlohmann::json& v, int digits = 3) {
@@ -97,7 +86,7 @@ void MainWindow::startLiveSearch() {
   QString why;
   const auto problem = currentProblem(&why);
   if (!problem) return;
-  controller_->requestSearch(SearchKind::Live, *problem, searchOptions(project_));
+  controller_->requestSearch(SearchKind::Live, *problem, payloadSearchOptionsFrom(project_.solver));
 }
 
 void MainWindow::requestTruth() {
@@ -114,7 +103,7 @@ void MainWindow::requestTruth() {
   limit.intervals = 40;
   limit.maxIntervals = 160;
   limit.timeCap = std::min(120.0, project_.solver.search.timeCap);
-  controller_->requestTruth(*problem, searchOptions(project_), limit);
+  controller_->requestTruth(*problem, payloadSearchOptionsFrom(project_.solver), limit);
 }
 
 void MainWindow::onTruth(quint64, TruthPtr truth) {
@@ -178,7 +167,7 @@ void MainWindow::findMaxPayload() {
   cancelButton_->show();
   panel_->findMaxButton()->setEnabled(false);
   panel_->setMaxPayloadBusy(tr("mp_max: searching…"));
-  controller_->requestSearch(SearchKind::Explicit, *problem, searchOptions(project_));
+  controller_->requestSearch(SearchKind::Explicit, *problem, payloadSearchOptionsFrom(project_.solver));
   requestTruth();  // the box's three figures too (the live search's timer was stopped)
 }
 
