@@ -20,12 +20,14 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
 #include <mutex>
 #include <numbers>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace payload::cli {
 
@@ -34,6 +36,20 @@ namespace {
 using nlohmann::json;
 
 constexpr int kMaxCellsPerAxis = 1000;
+
+// The value of `flag` named `v` among `names`; else a UsageError listing them
+// ("--vary: 'x' is not goal or start").
+template <class E>
+E choice(const char* flag, const std::string& v, std::initializer_list<std::pair<const char*, E>> names) {
+  std::string listed;
+  std::size_t k = 0;
+  for (const auto& [name, value] : names) {
+    if (v == name) return value;
+    listed += (k == 0 ? "" : k + 1 == names.size() ? " or " : ", ") + std::string(name);
+    ++k;
+  }
+  throw UsageError(std::string(flag) + ": '" + v + "' is not " + listed);
+}
 
 struct MapArguments {
   std::string project;
@@ -134,26 +150,17 @@ void declareFlags(FlagTable& table, MapArguments& a) {
               });
   table.value("--vary", "goal|start", "the endpoint the grid moves (default goal), the other fixed",
               [&a](const std::string& v) {
-                if (v == "goal")
-                  a.vary = MapVary::Goal;
-                else if (v == "start")
-                  a.vary = MapVary::Start;
-                else
-                  throw UsageError("--vary: '" + v + "' is not goal or start");
+                a.vary = choice<MapVary>("--vary", v, {{"goal", MapVary::Goal}, {"start", MapVary::Start}});
               });
   table.value("--branch", "elbow-up|elbow-down|nearest",
               "the inverse kinematics' solution: nearest (default) to the\n"
               "fixed endpoint's configuration; elbow-up, elbow-down: two-link planar arms only",
               [&a](const std::string& v) {
+                a.branch = choice<MapBranch>("--branch", v,
+                                  {{"elbow-up", MapBranch::ElbowUp},
+                                   {"elbow-down", MapBranch::ElbowDown},
+                                   {"nearest", MapBranch::Nearest}});
                 a.branchText = v;
-                if (v == "nearest")
-                  a.branch = MapBranch::Nearest;
-                else if (v == "elbow-up")
-                  a.branch = MapBranch::ElbowUp;
-                else if (v == "elbow-down")
-                  a.branch = MapBranch::ElbowDown;
-                else
-                  throw UsageError("--branch: '" + v + "' is not elbow-up, elbow-down or nearest");
               });
   table.text("--csv", "FILE",
              "the map, written atomically at the end; FILE.partial gets each cell as it ends", a.csv);
