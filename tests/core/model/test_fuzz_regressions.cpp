@@ -23,18 +23,18 @@
 
 namespace {
 
+// A saved mesh input without its first line (the line that names the format).
+std::string withoutFormatLine(const std::string& saved) { return saved.substr(saved.find('\n') + 1); }
+
 // The text of a saved DAE input without its first line, bytes of 0x80 and above as 'x': inputs
 // saved before finding 17 hold stray non-UTF-8 bytes, now refused first; the cleaned copy still
 // shows the problem each was saved for.
 std::string asciiDae(const std::string& saved) {
-  std::string text = saved.substr(saved.find('\n') + 1);
+  std::string text = withoutFormatLine(saved);
   std::replace_if(
       text.begin(), text.end(), [](char c) { return static_cast<unsigned char>(c) >= 0x80; }, 'x');
   return text;
 }
-
-// A saved mesh input without its first line (the line that names the format).
-std::string withoutFormatLine(const std::string& saved) { return saved.substr(saved.find('\n') + 1); }
 
 // The message readMeshBuffer gives for text it must refuse (and it returns no mesh).
 std::string meshRefusal(const std::string& text, const char* format) {
@@ -120,7 +120,7 @@ TEST(FuzzRegression, UrdfThatIsNotUtf8IsRefusedUnlessItDeclaresAnEncoding) {
 // naming the facet, nothing leaked.
 TEST(FuzzRegression, MalformedAsciiStlIsAnErrorWithoutAssimp) {
   const std::string saved = payload::testing::regressionInput("mesh/leak-assimp-ascii-stl.stl.txt");
-  const std::string stl = saved.substr(saved.find('\n') + 1);
+  const std::string stl = withoutFormatLine(saved);
   std::string error;
   const payload::TriangleMesh mesh = payload::readMeshBuffer(stl, "stl", Eigen::Vector3d::Ones(), &error);
   EXPECT_TRUE(mesh.vertices.empty());
@@ -171,7 +171,7 @@ TEST(FuzzRegression, MalformedAsciiStlIsAnErrorWithoutAssimp) {
 // not parse (<matrix>1 0vertex 0 1 …</matrix>). Such files are refused before Assimp runs.
 TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
   const std::string saved = payload::testing::regressionInput("mesh/leak-assimp-dae-bad-matrix.dae.txt");
-  const std::string dae = saved.substr(saved.find('\n') + 1);
+  const std::string dae = withoutFormatLine(saved);
   std::string error;
   EXPECT_TRUE(payload::readMeshBuffer(dae, "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
   EXPECT_EQ(error, "DAE: <matrix> holds '0vertex', not a finite number");
@@ -179,7 +179,7 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
   const std::string good = payload::testing::regressionInput("../corpus/mesh/tetra.dae.txt");
   error.clear();
   const payload::TriangleMesh mesh =
-      payload::readMeshBuffer(good.substr(good.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error);
+      payload::readMeshBuffer(withoutFormatLine(good), "dae", Eigen::Vector3d::Ones(), &error);
   EXPECT_EQ(error, "");
   ASSERT_EQ(mesh.vertices.size(), 4u);
   float minX = 1e9f;
@@ -192,21 +192,21 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
   EXPECT_EQ(error, "DAE: <float_array> holds 'nan', not a finite number");
   // A second leak of the same importer: the scene instanced by the file is not defined.
   const std::string unresolved = payload::testing::regressionInput("mesh/leak-assimp-dae-unresolved-scene.dae.txt");
-  EXPECT_TRUE(payload::readMeshBuffer(unresolved.substr(unresolved.find('\n') + 1), "dae",
+  EXPECT_TRUE(payload::readMeshBuffer(withoutFormatLine(unresolved), "dae",
                                       Eigen::Vector3d::Ones(), &error)
                   .vertices.empty());
   EXPECT_EQ(error, "DAE: <instance_visual_scene> refers to '#scene', which is not defined");
   // A third: the scene's instance has no url at all.
   const std::string noUrl = payload::testing::regressionInput("mesh/leak-assimp-dae-instance-without-url.dae.txt");
   EXPECT_TRUE(
-      payload::readMeshBuffer(noUrl.substr(noUrl.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
+      payload::readMeshBuffer(withoutFormatLine(noUrl), "dae", Eigen::Vector3d::Ones(), &error)
           .vertices.empty());
   EXPECT_EQ(error, "DAE: not UTF-8 text (byte 1235)");  // refused first since finding 17
   EXPECT_EQ(payload::daeProblem(asciiDae(noUrl)), "DAE: <instance_visual_scene> has no url attribute");
   // fuzz_mesh (crash, SEGV in Assimp): a <float_array> without its count attribute.
   const std::string noCount = payload::testing::regressionInput("mesh/crash-assimp-dae-float-array-without-count.dae.txt");
   EXPECT_TRUE(
-      payload::readMeshBuffer(noCount.substr(noCount.find('\n') + 1), "dae", Eigen::Vector3d::Ones(), &error)
+      payload::readMeshBuffer(withoutFormatLine(noCount), "dae", Eigen::Vector3d::Ones(), &error)
           .vertices.empty());
   // Its stray bytes 0x01 0x03 are refused first since finding 15; without them, the count rule.
   EXPECT_EQ(error, "DAE: byte 0x01 at offset 774 is not allowed in XML");
@@ -220,12 +220,12 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
   EXPECT_EQ(error, "DAE: <float_array> count=\"3\" does not match its 2 values");
   // fuzz_mesh (leaks): a 15-value <matrix>; an instance url not of the form "#id".
   const std::string shortMatrix = payload::testing::regressionInput("mesh/leak-assimp-dae-matrix-15-values.dae.txt");
-  EXPECT_TRUE(payload::readMeshBuffer(shortMatrix.substr(shortMatrix.find('\n') + 1), "dae",
+  EXPECT_TRUE(payload::readMeshBuffer(withoutFormatLine(shortMatrix), "dae",
                                       Eigen::Vector3d::Ones(), &error)
                   .vertices.empty());
   EXPECT_EQ(error, "DAE: <matrix> needs 16 numbers, has 15");
   const std::string external = payload::testing::regressionInput("mesh/leak-assimp-dae-url-not-local.dae.txt");
-  EXPECT_TRUE(payload::readMeshBuffer(external.substr(external.find('\n') + 1), "dae",
+  EXPECT_TRUE(payload::readMeshBuffer(withoutFormatLine(external), "dae",
                                       Eigen::Vector3d::Ones(), &error)
                   .vertices.empty());
   EXPECT_EQ(error, "DAE: not UTF-8 text (byte 119)");  // refused first since finding 17
@@ -360,7 +360,7 @@ TEST(FuzzRegression, DaePrimitiveCountNotMatchingItsListsIsRefusedBeforeAssimp) 
 // on XML's white space only.
 TEST(FuzzRegression, DaeWithAControlCharacterIsRefusedBeforeAssimp) {
   const std::string saved = payload::testing::regressionInput("mesh/leak-assimp-dae-form-feed-in-matrix.dae.txt");
-  const std::string dae = saved.substr(saved.find('\n') + 1);
+  const std::string dae = withoutFormatLine(saved);
   ASSERT_EQ(dae.find('\f'), 81u);
   std::string error;
   EXPECT_TRUE(payload::readMeshBuffer(dae, "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
@@ -431,7 +431,7 @@ TEST(FuzzRegression, DaeIndexListsAndSizesAreCheckedBeforeAssimp) {
 // before any XML parser sees it.
 TEST(FuzzRegression, DaeThatIsNotUtf8IsRefusedBeforeTinyXml) {
   const std::string saved = payload::testing::regressionInput("mesh/crash-tinyxml-dae-truncated-utf8-at-end.dae.txt");
-  const std::string dae = saved.substr(saved.find('\n') + 1);
+  const std::string dae = withoutFormatLine(saved);
   ASSERT_EQ(static_cast<unsigned char>(dae.back()), 0xC4u);
   std::string error;
   EXPECT_TRUE(payload::readMeshBuffer(dae, "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
