@@ -157,14 +157,10 @@ TEST(FuzzRegression, MalformedAsciiStlIsAnErrorWithoutAssimp) {
   for (std::size_t i = 0; i < 4; ++i) EXPECT_TRUE(a.vertices[i].isApprox(b.vertices[i])) << i;
   EXPECT_FLOAT_EQ(a.vertices[1].maxCoeff() + a.vertices[2].maxCoeff() + a.vertices[3].maxCoeff(), 6.0f);
   // Non-finite coordinates and a truncated facet are errors, not meshes.
-  EXPECT_TRUE(payload::readMeshBuffer("solid x facet normal 0 0 1 outer loop vertex nan 0 0", "stl",
-                                      Eigen::Vector3d::Ones(), &error)
-                  .vertices.empty());
-  EXPECT_EQ(error, "ASCII STL, facet 1: a vertex needs 3 finite numbers");
-  EXPECT_TRUE(payload::readMeshBuffer("solid x facet normal 0 0 1 outer loop vertex 0 0 0", "stl",
-                                      Eigen::Vector3d::Ones(), &error)
-                  .vertices.empty());
-  EXPECT_EQ(error, "ASCII STL, facet 1: a facet needs at least 3 vertices, has 1");
+  EXPECT_EQ(meshRefusal("solid x facet normal 0 0 1 outer loop vertex nan 0 0", "stl"),
+            "ASCII STL, facet 1: a vertex needs 3 finite numbers");
+  EXPECT_EQ(meshRefusal("solid x facet normal 0 0 1 outer loop vertex 0 0 0", "stl"),
+            "ASCII STL, facet 1: a facet needs at least 3 vertices, has 1");
 }
 
 // fuzz_mesh (leak): Assimp 5.2's Collada importer leaks its node tree when a number list does
@@ -173,8 +169,7 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
   const std::string saved = payload::testing::regressionInput("mesh/leak-assimp-dae-bad-matrix.dae.txt");
   const std::string dae = withoutFormatLine(saved);
   std::string error;
-  EXPECT_TRUE(payload::readMeshBuffer(dae, "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
-  EXPECT_EQ(error, "DAE: <matrix> holds '0vertex', not a finite number");
+  EXPECT_EQ(meshRefusal(dae, "dae"), "DAE: <matrix> holds '0vertex', not a finite number");
   // The corpus tetrahedron it came from (the matrix moves it 0.5 m along x) still loads.
   const std::string good = payload::testing::regressionInput("../corpus/mesh/tetra.dae.txt");
   error.clear();
@@ -191,44 +186,36 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
             0u);
   EXPECT_EQ(error, "DAE: <float_array> holds 'nan', not a finite number");
   // A second leak of the same importer: the scene instanced by the file is not defined.
-  const std::string unresolved = payload::testing::regressionInput("mesh/leak-assimp-dae-unresolved-scene.dae.txt");
-  EXPECT_TRUE(payload::readMeshBuffer(withoutFormatLine(unresolved), "dae",
-                                      Eigen::Vector3d::Ones(), &error)
-                  .vertices.empty());
-  EXPECT_EQ(error, "DAE: <instance_visual_scene> refers to '#scene', which is not defined");
+  const std::string unresolved =
+      payload::testing::regressionInput("mesh/leak-assimp-dae-unresolved-scene.dae.txt");
+  EXPECT_EQ(meshRefusal(withoutFormatLine(unresolved), "dae"),
+            "DAE: <instance_visual_scene> refers to '#scene', which is not defined");
   // A third: the scene's instance has no url at all.
-  const std::string noUrl = payload::testing::regressionInput("mesh/leak-assimp-dae-instance-without-url.dae.txt");
-  EXPECT_TRUE(
-      payload::readMeshBuffer(withoutFormatLine(noUrl), "dae", Eigen::Vector3d::Ones(), &error)
-          .vertices.empty());
-  EXPECT_EQ(error, "DAE: not UTF-8 text (byte 1235)");  // refused first since finding 17
+  const std::string noUrl =
+      payload::testing::regressionInput("mesh/leak-assimp-dae-instance-without-url.dae.txt");
+  EXPECT_EQ(meshRefusal(withoutFormatLine(noUrl), "dae"),
+            "DAE: not UTF-8 text (byte 1235)");  // refused first since finding 17
   EXPECT_EQ(payload::daeProblem(asciiDae(noUrl)), "DAE: <instance_visual_scene> has no url attribute");
   // fuzz_mesh (crash, SEGV in Assimp): a <float_array> without its count attribute.
-  const std::string noCount = payload::testing::regressionInput("mesh/crash-assimp-dae-float-array-without-count.dae.txt");
-  EXPECT_TRUE(
-      payload::readMeshBuffer(withoutFormatLine(noCount), "dae", Eigen::Vector3d::Ones(), &error)
-          .vertices.empty());
+  const std::string noCount =
+      payload::testing::regressionInput("mesh/crash-assimp-dae-float-array-without-count.dae.txt");
   // Its stray bytes 0x01 0x03 are refused first since finding 15; without them, the count rule.
-  EXPECT_EQ(error, "DAE: byte 0x01 at offset 774 is not allowed in XML");
+  EXPECT_EQ(meshRefusal(withoutFormatLine(noCount), "dae"),
+            "DAE: byte 0x01 at offset 774 is not allowed in XML");
   std::string cleaned = asciiDae(noCount);
   std::replace_if(
       cleaned.begin(), cleaned.end(), [](char c) { return c == '\x01' || c == '\x03'; }, ' ');
   EXPECT_EQ(payload::daeProblem(cleaned), "DAE: <float_array> count=\"\" does not match its 12 values");
-  EXPECT_TRUE(payload::readMeshBuffer("<COLLADA><float_array count=\"3\">1 2</float_array></COLLADA>", "dae",
-                                      Eigen::Vector3d::Ones(), &error)
-                  .vertices.empty());
-  EXPECT_EQ(error, "DAE: <float_array> count=\"3\" does not match its 2 values");
+  EXPECT_EQ(meshRefusal("<COLLADA><float_array count=\"3\">1 2</float_array></COLLADA>", "dae"),
+            "DAE: <float_array> count=\"3\" does not match its 2 values");
   // fuzz_mesh (leaks): a 15-value <matrix>; an instance url not of the form "#id".
-  const std::string shortMatrix = payload::testing::regressionInput("mesh/leak-assimp-dae-matrix-15-values.dae.txt");
-  EXPECT_TRUE(payload::readMeshBuffer(withoutFormatLine(shortMatrix), "dae",
-                                      Eigen::Vector3d::Ones(), &error)
-                  .vertices.empty());
-  EXPECT_EQ(error, "DAE: <matrix> needs 16 numbers, has 15");
-  const std::string external = payload::testing::regressionInput("mesh/leak-assimp-dae-url-not-local.dae.txt");
-  EXPECT_TRUE(payload::readMeshBuffer(withoutFormatLine(external), "dae",
-                                      Eigen::Vector3d::Ones(), &error)
-                  .vertices.empty());
-  EXPECT_EQ(error, "DAE: not UTF-8 text (byte 119)");  // refused first since finding 17
+  const std::string shortMatrix =
+      payload::testing::regressionInput("mesh/leak-assimp-dae-matrix-15-values.dae.txt");
+  EXPECT_EQ(meshRefusal(withoutFormatLine(shortMatrix), "dae"), "DAE: <matrix> needs 16 numbers, has 15");
+  const std::string external =
+      payload::testing::regressionInput("mesh/leak-assimp-dae-url-not-local.dae.txt");
+  EXPECT_EQ(meshRefusal(withoutFormatLine(external), "dae"),
+            "DAE: not UTF-8 text (byte 119)");  // refused first since finding 17
   EXPECT_EQ(payload::daeProblem(asciiDae(external)),
             "DAE: <instance_visual_scene> url must be \"#id\" in this file");
   EXPECT_TRUE(
@@ -241,7 +228,8 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
 // not, and Assimp then sizes its index buffers from garbage. An '&' that is not an XML entity
 // is refused before either parser runs.
 TEST(FuzzRegression, DaeWithAnUnknownEntityIsRefusedBeforeAssimp) {
-  const std::string saved = payload::testing::regressionInput("mesh/oom-assimp-dae-unknown-entity-in-p.dae.txt");
+  const std::string saved =
+      payload::testing::regressionInput("mesh/oom-assimp-dae-unknown-entity-in-p.dae.txt");
   EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"),
             "DAE: '&2 1 2 3</p>…' is not an XML entity (write & as &amp;)");
   // The five entities and character references are still fine.
@@ -256,7 +244,8 @@ TEST(FuzzRegression, DaeWithAnUnknownEntityIsRefusedBeforeAssimp) {
 // the first lines). Assimp 5.2 throws "vertex index out of range" and leaks what it had
 // built. Every face index is checked against the vertices declared so far, before Assimp.
 TEST(FuzzRegression, ObjFaceBeforeItsVerticesIsRefusedBeforeAssimp) {
-  const std::string saved = payload::testing::regressionInput("mesh/leak-assimp-obj-face-before-vertices.obj.txt");
+  const std::string saved =
+      payload::testing::regressionInput("mesh/leak-assimp-obj-face-before-vertices.obj.txt");
   std::string error;
   EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "obj"),
             "OBJ: line 2: face vertex '1' is not one of the 0 vertices declared before it");
@@ -278,7 +267,8 @@ TEST(FuzzRegression, ObjFaceBeforeItsVerticesIsRefusedBeforeAssimp) {
 // LeakSanitizer with fuzz_mesh before this check). Libraries must sit directly in <COLLADA>,
 // ids are unique (xs:ID) and at most one such element may lack an id.
 TEST(FuzzRegression, DaeVisualSceneEnteredTwiceIsRefusedBeforeAssimp) {
-  const std::string saved = payload::testing::regressionInput("mesh/leak-assimp-dae-library-inside-visual-scene.dae.txt");
+  const std::string saved =
+      payload::testing::regressionInput("mesh/leak-assimp-dae-library-inside-visual-scene.dae.txt");
   EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"),
             "DAE: <library_visual_scenes> inside <visual_scene> (libraries belong directly in <COLLADA>)");
   const std::string scene = "<scene><instance_visual_scene url=\"#scene\"/></scene></COLLADA>";
@@ -314,7 +304,8 @@ TEST(FuzzRegression, DaeVisualSceneEnteredTwiceIsRefusedBeforeAssimp) {
 // process aborts (the app would die). Each case below aborted in Assimp before this check (run
 // on Assimp directly); the three accepted ones load.
 TEST(FuzzRegression, DaePrimitiveCountNotMatchingItsListsIsRefusedBeforeAssimp) {
-  const std::string saved = payload::testing::regressionInput("mesh/crash-assimp-dae-triangles-count-without-p.dae.txt");
+  const std::string saved =
+      payload::testing::regressionInput("mesh/crash-assimp-dae-triangles-count-without-p.dae.txt");
   std::string error;
   EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"), "DAE: <triangles> count=\"4\" needs 1 <p>, has 0");
   const std::string head =
@@ -359,12 +350,12 @@ TEST(FuzzRegression, DaePrimitiveCountNotMatchingItsListsIsRefusedBeforeAssimp) 
 // NUL, where TinyXML stops reading and Assimp goes on) are refused, and number lists are split
 // on XML's white space only.
 TEST(FuzzRegression, DaeWithAControlCharacterIsRefusedBeforeAssimp) {
-  const std::string saved = payload::testing::regressionInput("mesh/leak-assimp-dae-form-feed-in-matrix.dae.txt");
+  const std::string saved =
+      payload::testing::regressionInput("mesh/leak-assimp-dae-form-feed-in-matrix.dae.txt");
   const std::string dae = withoutFormatLine(saved);
   ASSERT_EQ(dae.find('\f'), 81u);
   std::string error;
-  EXPECT_TRUE(payload::readMeshBuffer(dae, "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
-  EXPECT_EQ(error, "DAE: byte 0x0C at offset 81 is not allowed in XML");
+  EXPECT_EQ(meshRefusal(dae, "dae"), "DAE: byte 0x0C at offset 81 is not allowed in XML");
   EXPECT_EQ(payload::daeProblem(std::string("<COLLADA>\0<x/></COLLADA>", 23)),
             "DAE: byte 0x00 at offset 9 is not allowed in XML");
   EXPECT_EQ(payload::daeProblem("<COLLADA><asset><title>\va</title></asset></COLLADA>"),
@@ -383,7 +374,8 @@ TEST(FuzzRegression, DaeWithAControlCharacterIsRefusedBeforeAssimp) {
 // memory under fuzz_mesh before this check): "1e0" in a <p>, a <triangles>, <polylist> or <lines>
 // count of 10⁹, a <vcount> summing to 10⁹, an <input> offset of 10⁹.
 TEST(FuzzRegression, DaeIndexListsAndSizesAreCheckedBeforeAssimp) {
-  const std::string saved = payload::testing::regressionInput("mesh/oom-assimp-dae-dot-in-index-list.dae.txt");
+  const std::string saved =
+      payload::testing::regressionInput("mesh/oom-assimp-dae-dot-in-index-list.dae.txt");
   EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"),
             "DAE: not UTF-8 text (byte 93)");  // refused first since finding 17
   EXPECT_EQ(payload::daeProblem(asciiDae(saved)),
@@ -430,12 +422,12 @@ TEST(FuzzRegression, DaeIndexListsAndSizesAreCheckedBeforeAssimp) {
 // bytes after the buffer sent it into strchr. DAE text must be UTF-8 (RFC 3629), checked
 // before any XML parser sees it.
 TEST(FuzzRegression, DaeThatIsNotUtf8IsRefusedBeforeTinyXml) {
-  const std::string saved = payload::testing::regressionInput("mesh/crash-tinyxml-dae-truncated-utf8-at-end.dae.txt");
+  const std::string saved =
+      payload::testing::regressionInput("mesh/crash-tinyxml-dae-truncated-utf8-at-end.dae.txt");
   const std::string dae = withoutFormatLine(saved);
   ASSERT_EQ(static_cast<unsigned char>(dae.back()), 0xC4u);
   std::string error;
-  EXPECT_TRUE(payload::readMeshBuffer(dae, "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
-  EXPECT_EQ(error, "DAE: not UTF-8 text (byte 41)");
+  EXPECT_EQ(meshRefusal(dae, "dae"), "DAE: not UTF-8 text (byte 41)");
   const std::string doc = "<COLLADA><asset><title>";
   const auto title = [&](const std::string& bytes) {
     return payload::daeProblem(doc + bytes + "</title></asset></COLLADA>");
