@@ -30,7 +30,7 @@ DynamicsData<double>& DynamicsWorkspace::data() { return impl_->data; }
 const DynamicsData<double>& DynamicsWorkspace::data() const { return impl_->data; }
 
 const char* dynamicsKernelName(const RobotModel& model) {
-  return PlanarChain::forModel(model, ChainConstants::fromModel(model)) ? "planar" : "spatial";
+  return DynamicsModel(model).planar ? "planar" : "spatial";
 }
 
 }  // namespace payload

@@ -13,7 +13,7 @@
 
 namespace payload {
 
-// "planar" or "spatial": the kernel the dynamics of `model` run on (DynamicsData::planar,
+// "planar" or "spatial": the kernel the dynamics of `model` run on (DynamicsModel::planar,
 // RobotModel::dynamicsKernel). Throws ModelError for an inconsistent model.
 const char* dynamicsKernelName(const RobotModel& model);
 

@@ -2,7 +2,7 @@
 
 // The planar kernel (PlanarChain.hpp): RNEA, CRBA and RNEA's reverse sweep for a chain of
 // revolute joints about parallel axes, on any scalar (double, ad::Dual<N>, ad::Dual2<N>).
-// Rnea.hxx, Crba.hxx and RneaAdjoint.hxx call these when DynamicsData::planar is set.
+// Rnea.hxx, Crba.hxx and RneaAdjoint.hxx call these when DynamicsModel::planar is set.
 // Vectors are in the body's plane basis; angular quantities and moments are the components
 // along the common normal n. perp(v) = n × v = (−v_y, v_x); Rot(θ) = [c −s; s c] is the
 // rotation parent ← body with θ = σ q. Internal to core/dynamics.

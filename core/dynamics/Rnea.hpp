@@ -10,7 +10,7 @@ namespace payload {
 // τ (N·m or N) into data.tau for the chain with the payload point mass mp (kg) on the tip
 // body, under the gravity vector `gravity` (m/s², world). Also fills data.Rrel/prel and the
 // per-body velocities, accelerations, forces and moments (body frames); for a planar chain
-// (DynamicsData::planar) their in-plane counterparts in data.plane instead.
+// (DynamicsModel::planar) their in-plane counterparts in data.plane instead.
 template <class Scalar>
 void rnea(const DynamicsModel& model, DynamicsData<Scalar>& data, const VectorX<Scalar>& q,
           const VectorX<Scalar>& qd, const VectorX<Scalar>& qdd, double mp, const Eigen::Vector3d& gravity);
