@@ -5,6 +5,7 @@
 #include <QLabel>
 
 #include <chrono>
+#include <cmath>
 
 namespace payload::widgets {
 
@@ -62,6 +63,7 @@ void ReplayRunner::start() {
     const auto begin = std::chrono::steady_clock::now();
     sim::ReplayOptions options;
     options.cancel = cancel.get();
+    options.amplificationSegments = 40;  // why it needs feedback, when it does
     figures->replay = sim::replayOpenLoop(*figures->result, options);
     figures->time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     if (latest->load() != id) return;
@@ -92,11 +94,15 @@ QString ReplayRunner::describe(const ReplayFigures& f) {
   if (!r.ok) return tr("replay failed: %1").arg(QString::fromStdString(r.message));
   // Within kOpenLoopTolerance (core/ocp/OpenLoopTolerance.hpp) the torques alone take the
   // arm along the motion; beyond it a controller has to.
+  // The amplification says why: a state error at t = 0 grows up to that factor by tf.
+  const QString verdict = r.followsOpenLoop()              ? tr("follows open loop")
+                          : std::isfinite(r.amplification) ? tr("needs feedback (errors grow ×%1)").arg(r.amplification, 0, 'g', 2)
+                                                           : tr("needs feedback");
   return tr("replay: error %1 · Δq %2 rad, Δq̇ %3 rad/s · %4 · %5 switches · %6 ms")
       .arg(r.terminalError, 0, 'g', 3)
       .arg(r.maxDeviationQ, 0, 'g', 3)
       .arg(r.maxDeviationQd, 0, 'g', 3)
-      .arg(r.followsOpenLoop() ? tr("follows open loop") : tr("needs feedback"))
+      .arg(verdict)
       .arg(r.switches)
       .arg(f.time_s * 1e3, 0, 'f', 1);
 }

@@ -90,6 +90,15 @@ void declareFlags(FlagTable& table, LimitArguments& a) {
   table.flag("--json", "one JSON object on stdout", a.json);
 }
 
+// Per joint, by name: the largest of |q_i − q̃_i| (rad) and |q̇_i − q̇̃_i| (rad/s) of a replay.
+json jointDeviationJson(const RobotModel& model, const direct::LimitReplayResult& replay) {
+  json j = json::object();
+  for (long i = 0; i < replay.jointDeviation.size() && i < static_cast<long>(model.dof()); ++i)
+    j[model.joints[static_cast<size_t>(i)].name] =
+        std::isfinite(replay.jointDeviation(i)) ? json(replay.jointDeviation(i)) : json(nullptr);
+  return j;
+}
+
 std::string limitCsv(const direct::LimitResult& r) {
   std::ostringstream s;
   s.precision(10);
@@ -151,8 +160,10 @@ int body(const LimitArguments& a) {
     std::fprintf(stderr, "wrote %s (%d samples)\n", a.trajectoryCsv.c_str(), static_cast<int>(tr.t.size()));
   }
   // The motion's torques open loop through the dynamics (core/direct/LimitReplay).
+  direct::LimitReplayOptions replayOptions;
+  replayOptions.amplification = true;
   const direct::LimitReplayResult replay =
-      r.intervals > 0 ? direct::replayLimit(l.problem, r) : direct::LimitReplayResult{};
+      r.intervals > 0 ? direct::replayLimit(l.problem, r, replayOptions) : direct::LimitReplayResult{};
   if (a.json) {
     json meshes = json::array();
     for (const auto& m : r.meshes)
@@ -194,7 +205,10 @@ int body(const LimitArguments& a) {
         {"steps", replay.steps},
         {"torque", "piecewise quadratic through U_k, U_k+1/2, U_k+1 (Hermite-Simpson), not clipped"},
         {"follows_open_loop", replay.followsOpenLoop()},
-        {"open_loop_tolerance", kOpenLoopTolerance}};
+        {"open_loop_tolerance", kOpenLoopTolerance},
+        {"departure_time_s", finite(replay.departureTime)},
+        {"open_loop_amplification", finite(replay.amplification)},
+        {"joint_deviation", jointDeviationJson(*l.problem.model, replay)}};
     // At the collocation points, where the transcription enforces its bounds.
     if (r.intervals > 0)
       addLimitViolations(j, limitViolations(*l.problem.model, r.q, r.qd, r.U), l.problem.constraints);
@@ -215,6 +229,9 @@ int body(const LimitArguments& a) {
                     openLoopVerdict(replay.followsOpenLoop()));
       else
         std::printf("open-loop replay: %s\n", replay.message.c_str());
+      if (std::isfinite(replay.amplification))
+        std::printf("open-loop amplification: %.3g (a state error at t = 0 grows up to this factor by tf)\n",
+                    replay.amplification);
     }
     if (r.intervals > 0) printLimitViolations(limitViolations(*l.problem.model, r.q, r.qd, r.U));
   }

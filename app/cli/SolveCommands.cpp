@@ -120,7 +120,15 @@ json replayJson(const sim::ReplayResult& r) {
             {"max_deviation_qd_rad_s", number(r.maxDeviationQd)},
             {"switches", r.switches},
             {"follows_open_loop", r.followsOpenLoop()},
-            {"open_loop_tolerance", kOpenLoopTolerance}}}};
+            {"open_loop_tolerance", kOpenLoopTolerance},
+            {"open_loop_amplification", std::isfinite(r.amplification) ? json(r.amplification) : json(nullptr)}}}};
+}
+
+// The replay of solve and maxpayload: with the amplification when it departs.
+sim::ReplayOptions cliReplayOptions() {
+  sim::ReplayOptions options;
+  options.amplificationSegments = 40;
+  return options;
 }
 
 void printReplay(const sim::ReplayResult& r) {
@@ -132,6 +140,9 @@ void printReplay(const sim::ReplayResult& r) {
       "replay terminal error (Eq. 26): %.3g (largest |X(tf) - Xf| %.3g)\n"
       "replay max deviation: %.3g rad, %.3g rad/s (%s)\n",
       r.terminalError, r.terminalMaxAbs, r.maxDeviationQ, r.maxDeviationQd, openLoopVerdict(r.followsOpenLoop()));
+  if (std::isfinite(r.amplification))
+    std::printf("open-loop amplification: %.3g (a state error at t = 0 grows up to this factor by tf)\n",
+                r.amplification);
 }
 
 void writeCsv(const SolveArguments& a, const OcpResult& r) {
@@ -193,7 +204,7 @@ int solveBody(const SolveArguments& a) {
                r.bvp.message.c_str());
   const bool ok = r.converged() && r.terminalError <= l.project.solver.search.epsilon;
   if (r.converged()) writeCsv(a, r);
-  const sim::ReplayResult replay = r.converged() ? sim::replayOpenLoop(r) : sim::ReplayResult{};
+  const sim::ReplayResult replay = r.converged() ? sim::replayOpenLoop(r, cliReplayOptions()) : sim::ReplayResult{};
   if (a.json) {
     json j = {{"status", ok ? "converged" : bvp::statusName(r.bvp.status)},
               {"message", r.bvp.message},
@@ -262,7 +273,7 @@ int maxPayloadBody(const SolveArguments& a) {
     std::fprintf(stderr, "search end: %s: %s\n", result.searchEnd.c_str(), result.searchEndEvidence.c_str());
   const auto final = result.final();
   if (final) writeCsv(a, *final);
-  const sim::ReplayResult replay = final ? sim::replayOpenLoop(*final) : sim::ReplayResult{};
+  const sim::ReplayResult replay = final ? sim::replayOpenLoop(*final, cliReplayOptions()) : sim::ReplayResult{};
   if (a.json) {
     json j = {{"status", result.status},
               {"message", result.message},

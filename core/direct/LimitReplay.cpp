@@ -5,6 +5,8 @@
 #include "core/direct/LimitTrajectory.hpp"
 #include "core/dynamics/ForwardDynamics.hpp"
 
+#include <Eigen/SVD>
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -61,14 +63,17 @@ class ArmUnderTorque : public bvp::BvpProblem {
   Eigen::VectorXd qdd_;
 };
 
-// max(|q − q̃|) and max(|q̇ − q̇̃|) at t.
+// max(|q − q̃|) and max(|q̇ − q̇̃|) at t; with `perJoint`, max(|q_i − q̃_i|, |q̇_i − q̇̃_i|)
+// folded into it joint by joint.
 void deviation(const HsInterpolant& motion, int k, double t, const Eigen::VectorXd& x, double& dq,
-               double& dqd) {
+               double& dqd, Eigen::VectorXd* perJoint = nullptr) {
   HsInterpolant::Sample s;
   motion.evaluate(k, std::clamp((t - motion.node(k)) / motion.width(k), 0.0, 1.0), s);
   const long n = s.q.size();
-  dq = (x.head(n) - s.q).cwiseAbs().maxCoeff();
-  dqd = (x.tail(n) - s.qd).cwiseAbs().maxCoeff();
+  const Eigen::VectorXd eq = (x.head(n) - s.q).cwiseAbs(), eqd = (x.tail(n) - s.qd).cwiseAbs();
+  dq = eq.maxCoeff();
+  dqd = eqd.maxCoeff();
+  if (perJoint) *perJoint = perJoint->cwiseMax(eq.cwiseMax(eqd));
 }
 
 }  // namespace
@@ -97,6 +102,7 @@ LimitReplayResult replayLimit(const OptimalControlProblem& problem, const LimitR
     Eigen::VectorXd x(2 * n), xEnd;
     x << problem.q0, problem.qd0;
     out.maxDeviationQ = out.maxDeviationQd = 0.0;
+    out.jointDeviation = Eigen::VectorXd::Zero(n);
     for (int k = 0; k < N; ++k) {  // from X(0), open loop, restarted at each node
       arm.setInterval(k);
       bvp::SegmentRecord record;
@@ -109,7 +115,8 @@ LimitReplayResult replayLimit(const OptimalControlProblem& problem, const LimitR
       }
       for (size_t i = 0; i < record.t.size(); ++i) {
         double dq = 0.0, dqd = 0.0;
-        deviation(motion, k, record.t[i], record.y[i], dq, dqd);
+        deviation(motion, k, record.t[i], record.y[i], dq, dqd, &out.jointDeviation);
+        if (std::isnan(out.departureTime) && std::max(dq, dqd) > kOpenLoopTolerance) out.departureTime = record.t[i];
         out.maxDeviationQ = std::max(out.maxDeviationQ, dq);
         out.maxDeviationQd = std::max(out.maxDeviationQd, dqd);
       }
@@ -118,21 +125,30 @@ LimitReplayResult replayLimit(const OptimalControlProblem& problem, const LimitR
     }
     out.terminalMaxAbs = std::max((x.head(n) - problem.qf).cwiseAbs().maxCoeff(),
                                   (x.tail(n) - problem.qdf).cwiseAbs().maxCoeff());
-    if (options.local) {  // each interval from the transcription's state at its start
+    const bool wantPhi = options.amplification &&
+                         (!options.amplificationOnlyWhenDeparting || out.maxDeviation() > kOpenLoopTolerance);
+    if (options.local || wantPhi) {  // each interval from the transcription's state at its start
       out.localDeviation.resize(N);
+      Eigen::MatrixXd Phi, PhiTotal = Eigen::MatrixXd::Identity(2 * n, 2 * n);
+      bool phiOk = true;
       for (int k = 0; k < N; ++k) {
         arm.setInterval(k);
         Eigen::VectorXd x0(2 * n);
         x0 << limit.q.col(2 * k), limit.qd.col(2 * k);
-        if (integrator.integrate(motion.node(k), motion.node(k) + motion.width(k), x0, xEnd) !=
-            bvp::SegmentOutcome::Ok) {
+        if (integrator.integrate(motion.node(k), motion.node(k) + motion.width(k), x0, xEnd,
+                                 wantPhi ? &Phi : nullptr) != bvp::SegmentOutcome::Ok) {
           out.localDeviation(k) = INFINITY;
+          phiOk = false;
           continue;
         }
+        if (wantPhi) PhiTotal = Phi * PhiTotal;  // Φ(t_k+1, 0) = Φ_k Φ(t_k, 0)
         double dq = 0.0, dqd = 0.0;
         deviation(motion, k, motion.node(k) + motion.width(k), xEnd, dq, dqd);
         out.localDeviation(k) = std::max(dq, dqd);
       }
+      if (wantPhi && phiOk && PhiTotal.allFinite())
+        out.amplification = Eigen::JacobiSVD<Eigen::MatrixXd>(PhiTotal).singularValues()(0);
+      if (!options.local) out.localDeviation.resize(0);
     }
     out.steps = integrator.totalSteps();
     out.ok = std::isfinite(out.maxDeviation()) && std::isfinite(out.terminalMaxAbs);

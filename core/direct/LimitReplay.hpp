@@ -34,6 +34,17 @@ struct LimitReplayResult {
   // Per interval: max(|q − q̃|, |q̇ − q̇̃|) at its end, replayed from the transcription's state
   // at its start (rad or rad/s). Empty unless asked for.
   Eigen::VectorXd localDeviation;
+  // Where the replay departs: per joint i, max over t of max(|q_i − q̃_i|, |q̇_i − q̇̃_i|)
+  // (rad or rad/s), and the first time either exceeds kOpenLoopTolerance (s; NaN: never).
+  Eigen::VectorXd jointDeviation;
+  double departureTime = nan;
+  // Open-loop amplification: the largest singular value of Φ(tf, 0) = Φ_N−1 ⋯ Φ_0, Φ_k the
+  // state transition matrix ∂x(t_k+1)/∂x(t_k) of the arm under the motion's torque U(t),
+  // linearised about the motion (each interval from the transcription's state at its start).
+  // A state error δ at t = 0 can grow to amplification·δ by tf, whatever integrator or model
+  // replays the torques: far above kOpenLoopTolerance / 1e-8, no open-loop execution can
+  // follow the motion. NaN unless asked for.
+  double amplification = nan;
 
   double maxDeviation() const { return std::max(maxDeviationQ, maxDeviationQd); }
   // The replay reached tf within kOpenLoopTolerance of the motion (core/ocp/OpenLoopTolerance.hpp).
@@ -45,6 +56,10 @@ struct LimitReplayOptions {
   double absTol = 1e-12;   // rad, rad/s
   int checkPoints = 2000;  // at least this many points over [0, tf] compared
   bool local = false;      // also the per-interval local replay
+  // Also Φ(tf, 0) from the per-interval replays (CVODES sensitivities); with
+  // amplificationOnlyWhenDeparting only when the replay departs by more than kOpenLoopTolerance.
+  bool amplification = false;
+  bool amplificationOnlyWhenDeparting = true;
   const std::atomic<bool>* cancel = nullptr;
 };
 

@@ -7,6 +7,8 @@
 #include "core/ocp/HamiltonianSystem.hpp"
 #include "core/ocp/OcpResult.hpp"
 
+#include <Eigen/SVD>
+
 #include <cmath>
 #include <exception>
 #include <memory>
@@ -141,6 +143,23 @@ ReplayResult replayOpenLoop(const OcpResult& result, const ReplayOptions& option
           std::max(out.maxDeviationQ, (out.x.col(i).head(n) - y.head(n)).cwiseAbs().maxCoeff());
       out.maxDeviationQd =
           std::max(out.maxDeviationQd, (out.x.col(i).tail(n) - y.segment(n, n)).cwiseAbs().maxCoeff());
+    }
+    const bool follows = std::max(out.maxDeviationQ, out.maxDeviationQd) <= kOpenLoopTolerance;
+    if (options.amplificationSegments > 0 && (!follows || !options.amplificationOnlyWhenDeparting)) {
+      // Φ(tf, 0) about the BVP trajectory
+      const int segments = options.amplificationSegments;
+      Eigen::MatrixXd Phi, PhiTotal = Eigen::MatrixXd::Identity(2 * n, 2 * n);
+      bool phiOk = true;
+      for (int k = 0; k < segments && phiOk; ++k) {
+        const double a = t0 + (tf - t0) * k / segments, b = t0 + (tf - t0) * (k + 1) / segments;  // s
+        const Eigen::VectorXd y = result.bvp.sample(a);
+        Eigen::VectorXd xa(2 * n), xb;
+        xa << y.head(n), y.segment(n, n);
+        phiOk = integrator.integrate(a, b, xa, xb, &Phi) == bvp::SegmentOutcome::Ok;
+        if (phiOk) PhiTotal = Phi * PhiTotal;  // Φ(b, 0) = Φ(b, a) Φ(a, 0)
+      }
+      if (phiOk && PhiTotal.allFinite())
+        out.amplification = Eigen::JacobiSVD<Eigen::MatrixXd>(PhiTotal).singularValues()(0);
     }
     // Eq. 26 and the largest component of X(tf) − Xf.
     out.terminalError = terminalError(p, xf);

@@ -31,6 +31,10 @@ struct ReplayOptions {
   int outputPoints = 2000;  // at least this many points compared with the BVP trajectory
   long maxSteps = 200000;
   const std::atomic<bool>* cancel = nullptr;  // polled by the integrator; ok = false when set
+  // Also the open-loop amplification (ReplayResult::amplification) over this many equal
+  // segments; 0: not computed.
+  int amplificationSegments = 0;
+  bool amplificationOnlyWhenDeparting = true;  // only when the replay departs by more than kOpenLoopTolerance
 };
 
 struct ReplayResult {
@@ -44,6 +48,12 @@ struct ReplayResult {
   long steps = 0;                                                    // CVODE steps
   Eigen::VectorXd t;                                                 // s, the compared points
   Eigen::MatrixXd x;                                                 // 2n × points, replayed [q; q̇]
+  // Open-loop amplification: the largest singular value of Φ(tf, 0), the state transition
+  // matrix of the arm under the torque profile U(t), linearised about the BVP trajectory
+  // (the product of the segments' Φ, each integrated from the BVP state at its start, by
+  // CVODES sensitivities). A state error δ at t = 0 can grow to amplification·δ by tf,
+  // whatever replays the torques. NaN unless asked for (ReplayOptions::amplificationSegments).
+  double amplification = std::numeric_limits<double>::quiet_NaN();
 
   // The larger of the two deviations (rad or rad/s).
   double maxDeviation() const { return std::max(maxDeviationQ, maxDeviationQd); }
