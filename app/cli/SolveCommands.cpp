@@ -239,8 +239,11 @@ int maxPayloadBody(const SolveArguments& a) {
   PayloadSearchOptions options = payloadSearchOptionsFrom(s);
   if (a.directSeed && a.firstGuess)
     direct::useDirectSeed(options);
-  else if (a.directSeed)
-    direct::useDirectSeed(options.solve);
+  else if (a.directSeed) {  // the same seeds without the guess (the frontier settled as with it)
+    direct::FixedPayloadOptions fixed;
+    fixed.frontierSettle_kg = 0.25 * options.accuracy;  // kg, e/4
+    direct::useDirectSeed(options.solve, fixed);
+  }
   options.onTried = [](const OcpResult& r, bool accepted) {
     if (r.start == "direct" && r.bvp.nodes() == 0) {
       std::fprintf(stderr, "mp = %.5g kg: no direct-seeded start (%s: %s)\n", r.problem.mp, r.directSeed.c_str(),

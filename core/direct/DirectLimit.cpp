@@ -135,7 +135,7 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
     }
     if (options.settleFraction > 0.0)
       nlp->setSettledStop(options.settleFraction * options.refineTol, options.settleFraction * options.refineRelTol,
-                          options.settleWindow, 1e-8);
+                          options.settleWindow, options.settleDefect, options.settleMu);
     IpoptSettings settings{options.tol, options.maxIterations, left, options.exactHessian};
     settings.timingStatistics = options.timingStatistics;
     const Ipopt::ApplicationReturnStatus status = solveWithIpopt(nlp, settings);

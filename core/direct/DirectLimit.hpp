@@ -89,6 +89,8 @@ struct LimitOptions {
   // within 1e-8 (HermiteSimpsonNlp::setSettledStop). 0: IPOPT's own test only.
   double settleFraction = 0.02;
   int settleWindow = 10;
+  double settleDefect = 1e-8;  // rad, rad/s: the largest unscaled defect allowed to settle
+  double settleMu = 1e-7;      // IPOPT's barrier parameter allowed to settle
   bool exactHessian = true;  // else IPOPT's limited-memory quasi-Newton Hessian
   double timeCap = 600.0;    // s, whole computation (IPOPT max_cpu_time per mesh too)
   const std::atomic<bool>* cancel = nullptr;

@@ -173,6 +173,12 @@ LimitResult limitOnMesh(const OptimalControlProblem& problem, const FixedPayload
   lo.maxIterations = o.maxIterations;
   lo.timeCap = timeCap_s;
   lo.cancel = o.cancel;
+  if (o.frontierSettle_kg > 0.0) {  // FixedPayloadOptions::frontierSettle_kg
+    lo.refineTol = o.frontierSettle_kg / lo.settleFraction;  // kg: settles at a spread of frontierSettle_kg
+    lo.refineRelTol = 0.0;
+    lo.settleMu = 1e-5;
+    lo.settleDefect = 1e-6;  // rad, rad/s: far below the seed mesh's own discretisation error
+  }
   return findPayloadLimit(problem, lo, start);
 }
 
@@ -276,7 +282,9 @@ void useDirectSeed(OcpSolveOptions& options, const FixedPayloadOptions& fixed) {
   options.seed = directSeedProvider(fixed);
 }
 
-void useDirectSeed(PayloadSearchOptions& options, const FixedPayloadOptions& fixed) {
+void useDirectSeed(PayloadSearchOptions& options, const FixedPayloadOptions& given) {
+  FixedPayloadOptions fixed = given;
+  if (!(fixed.frontierSettle_kg > 0.0)) fixed.frontierSettle_kg = 0.25 * options.accuracy;  // kg, e/4
   auto frontier = std::make_shared<Frontier>();
   options.solve.seed = seedProviderOn(fixed, frontier);
   if (!fixed.frontier) return;

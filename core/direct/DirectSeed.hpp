@@ -45,6 +45,11 @@ struct FixedPayloadOptions {
   // directSeedProvider: the direct limit on the seed mesh first (see there); off for a single
   // solve, where it would cost more than it saves.
   bool frontier = true;
+  // The frontier's limit on the seed mesh is a guess and a cutoff, not the arm's limit: its
+  // IPOPT run settles once mp spread by at most this much over 10 iterations with μ ≤ 1e-5
+  // and the defects within 1e-6 (LimitOptions::settle*), kg. 0: the limit's own settled stop.
+  // useDirectSeed(PayloadSearchOptions&) sets it to e/4 when 0.
+  double frontierSettle_kg = 0.0;
   const std::atomic<bool>* cancel = nullptr;
 };
 

@@ -475,11 +475,13 @@ bool HermiteSimpsonNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt
   return e == nele_hess;
 }
 
-void HermiteSimpsonNlp::setSettledStop(double spread_kg, double spreadRel, int window, double defectTol) {
+void HermiteSimpsonNlp::setSettledStop(double spread_kg, double spreadRel, int window, double defectTol,
+                                       double muMax) {
   settleSpread_ = objective_ == Objective::MaximisePayload ? spread_kg : 0.0;
   settleRel_ = spreadRel;
   settleWindow_ = std::max(1, window);
   settleDefect_ = defectTol;
+  settleMu_ = muMax;
 }
 
 bool HermiteSimpsonNlp::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter,
@@ -497,7 +499,7 @@ bool HermiteSimpsonNlp::intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::
   if (static_cast<int>(recentObjective_.size()) > settleWindow_ + 1) recentObjective_.erase(recentObjective_.begin());
   if (static_cast<int>(recentObjective_.size()) <= settleWindow_) return true;
   const auto [lo, hi] = std::minmax_element(recentObjective_.begin(), recentObjective_.end());
-  if (*hi - *lo > std::max(settleSpread_, settleRel_ * std::abs(obj_value)) || ip_data->curr_mu() > 1e-7) return true;
+  if (*hi - *lo > std::max(settleSpread_, settleRel_ * std::abs(obj_value)) || ip_data->curr_mu() > settleMu_) return true;
   if (ip_cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_MAX) > settleDefect_) return true;
   settled_ = true;
   return false;

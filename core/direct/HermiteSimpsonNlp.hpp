@@ -80,12 +80,12 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
   // MaximisePayload only: stop once mp has settled, i.e. over the last `window` iterations
   // the objective (−mp plus the effort term) spread by at most max(spread_kg, spreadRel·mp)
   // (kg) while the largest
-  // unscaled defect is at most `defectTol` and the barrier parameter μ at most 1e-7. At a
+  // unscaled defect is at most `defectTol` and the barrier parameter μ at most `muMax`. At a
   // bang-bang limit IPOPT's own test (tol on the scaled KKT error) can crawl for a hundred
   // iterations that move mp by thousandths of the payload accuracy (docs/performance.md).
   // IPOPT then returns User_Requested_Stop with the settled iterate; stoppedSettled() tells it
   // from a cancellation. spread_kg ≤ 0: IPOPT's own test only.
-  void setSettledStop(double spread_kg, double spreadRel, int window, double defectTol);
+  void setSettledStop(double spread_kg, double spreadRel, int window, double defectTol, double muMax = 1e-7);
   bool stoppedSettled() const { return settled_; }
 
   int intervals() const { return N_; }
@@ -181,6 +181,7 @@ class HermiteSimpsonNlp : public Ipopt::TNLP {
   double settleRel_ = 0.0;         // of |mp|
   int settleWindow_ = 0;           // iterations
   double settleDefect_ = 0.0;      // rad, rad/s (unscaled defects)
+  double settleMu_ = 1e-7;         // IPOPT's barrier parameter
   std::vector<double> recentObjective_;  // the last settleWindow_ + 1 objective values
   bool settled_ = false;
 
