@@ -38,7 +38,7 @@ run() {  # run NAME ARGS... : the JSON of one payload-cli call, "{}" if it print
   [[ -n "$out" ]] && echo "$out" || echo "{}"
 }
 
-echo "| case | costates | before: mp_max (kg), status, solves, time (s) | after: mp_max (kg), search_end, solves, seeded retries (accepted), time (s), replay (rad, rad/s) | direct mp_limit (kg), status, time (s) |"
+echo "| case | costates | before: mp_max (kg), status, solves, time (s) | after: mp_max (kg), search_end, solves, seeded retries (accepted), time (s), replay (rad, rad/s), amplification | direct mp_limit (kg), status, time (s) |"
 echo "|---|---|---|---|---|"
 for entry in "${cases[@]}"; do
   project="${entry%%|*}"
@@ -59,9 +59,11 @@ name, costates, before, after = sys.argv[1], sys.argv[2], json.loads(sys.argv[3]
 def kg(v): return "—" if v is None else "%.3f" % v
 def s(v): return "—" if v is None else "%.2f" % v
 b = "%s, %s, %s, %s" % (kg(before.get("mp_max")), before.get("status", "no JSON"), before.get("solves", "—"), s(before.get("time_s")))
-a = "%s, **%s**, %s, %s (%s), %s, %s" % (kg(after.get("mp_max")), after.get("search_end") or after.get("status", "no JSON"),
+amp = (after.get("replay") or {}).get("open_loop_amplification")
+a = "%s, **%s**, %s, %s (%s), %s, %s, %s" % (kg(after.get("mp_max")), after.get("search_end") or after.get("status", "no JSON"),
     after.get("solves", "—"), after.get("seeded_retries", "—"), after.get("seeded_accepted", "—"), s(after.get("time_s")),
-    "—" if after.get("replay_max_deviation") is None else "%.2g" % after["replay_max_deviation"])
+    "—" if after.get("replay_max_deviation") is None else "%.2g" % after["replay_max_deviation"],
+    "—" if amp is None else "%.2g" % amp)
 l = "%s, %s, %s" % (kg(after.get("mp_limit")), after.get("limit_status", "—"), s(after.get("limit_time_s")))
 print("| %s | %s | %s | %s | %s |" % (name, costates, b, a, l))
 sys.stdout.flush()
