@@ -179,7 +179,8 @@ int body(const LimitArguments& a) {
            {"smallest_interval_s", m.smallestInterval},
            {"largest_interval_s", m.largestInterval},
            {"replay_deviation", std::isfinite(m.replayDeviation) ? json(m.replayDeviation) : json(nullptr)},
-           {"refined_on", m.refinedOn}});
+           {"refined_on", m.refinedOn},
+           {"restarted_from_warm", m.restartedFromWarm}});
     json j = {{"status", r.status},
               {"message", r.message},
               {"mp_limit", r.intervals > 0 ? json(r.mpLimit) : json(nullptr)},

@@ -122,27 +122,69 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
       break;
     }
     const auto meshStart = Clock::now();
-    Ipopt::SmartPtr<HermiteSimpsonNlp> nlp = new HermiteSimpsonNlp(
-        problem, nodes, guess, mpGuess, options.cancel,
-        [&](int iteration, double mp) {
-          if (options.progress) options.progress(LimitProgress{intervals, iteration, mp});
-        },
-        options.exactHessian);
-    if (options.warmMultipliers && !multipliers.empty()) nlp->setStartMultipliers(multipliers);
-    if (options.torqueRegularisation > 0.0) {
-      const double tolGuess = std::max(options.refineTol, options.refineRelTol * std::abs(mpGuess));  // kg
-      nlp->setTorqueRegularisation(options.torqueRegularisation * tolGuess / (n * problem.tf));       // kg/s
-    }
-    if (options.settleFraction > 0.0)
-      nlp->setSettledStop(options.settleFraction * options.refineTol, options.settleFraction * options.refineRelTol,
+    // One IPOPT solve of this mesh from `g` (at its collocation points) and mpG (kg).
+    auto solveMesh = [&](const Eigen::MatrixXd& g, double mpG, const NlpMultipliers& startMultipliers,
+                         double timeLeft) {
+      Ipopt::SmartPtr<HermiteSimpsonNlp> p = new HermiteSimpsonNlp(
+          problem, nodes, g, mpG, options.cancel,
+          [&](int iteration, double mp) {
+            if (options.progress) options.progress(LimitProgress{intervals, iteration, mp});
+          },
+          options.exactHessian);
+      if (options.warmMultipliers && !startMultipliers.empty()) p->setStartMultipliers(startMultipliers);
+      if (options.torqueRegularisation > 0.0) {
+        const double tolGuess = std::max(options.refineTol, options.refineRelTol * std::abs(mpG));  // kg
+        p->setTorqueRegularisation(options.torqueRegularisation * tolGuess / (n * problem.tf));    // kg/s
+      }
+      if (options.settleFraction > 0.0)
+        p->setSettledStop(options.settleFraction * options.refineTol, options.settleFraction * options.refineRelTol,
                           options.settleWindow, options.settleDefect, options.settleMu);
-    IpoptSettings settings{options.tol, options.maxIterations, left, options.exactHessian};
-    settings.timingStatistics = options.timingStatistics;
-    const Ipopt::ApplicationReturnStatus status = solveWithIpopt(nlp, settings);
+      IpoptSettings settings{options.tol, options.maxIterations, timeLeft, options.exactHessian};
+      settings.timingStatistics = options.timingStatistics;
+      const Ipopt::ApplicationReturnStatus st = solveWithIpopt(p, settings);
+      return std::make_pair(p, st);
+    };
+    auto isSolved = [](const Ipopt::SmartPtr<HermiteSimpsonNlp>& p, Ipopt::ApplicationReturnStatus st) {
+      return st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level || p->stoppedSettled();
+    };
+    auto [nlp, status] = solveMesh(guess, mpGuess, multipliers, left);
+    int restartIterations = 0;
+    bool restarted = false;
+    // A finer mesh that lost more than kMeshDrop of the coarser mesh's payload: started from
+    // the coarser solution, IPOPT can fall into another local maximum (a two-link task: 1.90 kg
+    // on 20 intervals, 1.26 kg on 38, where an indirect motion replayed open loop carries 1.92
+    // kg). The mesh is solved again from the warm start and the better of the two kept.
+    constexpr double kMeshDrop = 0.05;
+    if (warm && meshIndex > 0 && !converged && isSolved(nlp, status) && std::isfinite(previous) &&
+        nlp->solutionMp() < (1.0 - kMeshDrop) * previous && !(options.cancel && options.cancel->load())) {
+      Eigen::VectorXd times(2 * intervals + 1);  // s, the mesh's collocation points
+      for (int k = 0; k < intervals; ++k) {
+        times(2 * k) = nodes(k);
+        times(2 * k + 1) = 0.5 * (nodes(k) + nodes(k + 1));
+      }
+      times(2 * intervals) = nodes(intervals);
+      Eigen::MatrixXd stacked(3 * n, warm->t.size());
+      stacked << warm->q, warm->qd, warm->U;
+      Eigen::MatrixXd fromWarm(3 * n, times.size());
+      for (int j = 0; j < times.size(); ++j) fromWarm.col(j) = interpolate(warm->t, stacked, times(j));
+      const double timeLeft = options.timeCap - seconds(start);
+      if (timeLeft > 0.0) {
+        auto [again, againStatus] = solveMesh(fromWarm, warm->mp, NlpMultipliers{}, timeLeft);
+        restartIterations = nlp->iterations();
+        if (isSolved(again, againStatus) && again->solutionMp() > nlp->solutionMp()) {
+          nlp = again;
+          status = againStatus;
+          restarted = true;
+        } else {
+          restartIterations = again->iterations();
+        }
+      }
+    }
     MeshSolve mesh;
     mesh.intervals = intervals;
     mesh.mp = nlp->solutionMp();
-    mesh.iterations = nlp->iterations();
+    mesh.iterations = nlp->iterations() + restartIterations;  // both solves when it was solved again
+    mesh.restartedFromWarm = restarted;
     mesh.time_s = seconds(meshStart);
     mesh.largestDefect = nlp->largestDefect();
     mesh.status = nlp->stoppedSettled() ? "settled" : ipoptStatusName(status);
@@ -153,8 +195,7 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
       mesh.largestInterval = widths.maxCoeff();
     }
     result.iterations += mesh.iterations;
-    const bool solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level ||
-                        nlp->stoppedSettled();
+    const bool solved = isSolved(nlp, status);
     if (!solved) {
       result.meshes.push_back(mesh);
       const bool cancelled = status == Ipopt::User_Requested_Stop ||

@@ -109,6 +109,9 @@ struct MeshSolve {
   double smallestInterval = 0.0, largestInterval = 0.0;  // s
   double replayDeviation = NAN;                          // rad or rad/s, when the replay ran on this mesh
   std::string refinedOn;  // why the next mesh was made: "error", "replay", or empty
+  // This mesh lost more than 5 % of the coarser mesh's payload from the coarser solution and
+  // was solved again from the warm start, which carried more (its result is this mesh's).
+  bool restartedFromWarm = false;
 };
 
 struct LimitResult {

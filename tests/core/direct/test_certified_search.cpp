@@ -4,11 +4,13 @@
 // range of travel times, on the three-link arm and on random two-link tasks; the search's
 // end is certified ("limit") when they meet.
 
+#include "core/direct/LimitReplay.hpp"
 #include "core/direct/SearchEnd.hpp"
 #include "tests/support/SearchAndLimit.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -85,6 +87,36 @@ TEST(CertifiedSearch, RandomTwoLinkTasksMeetTheDirectLimit) {
     if (mismatch.empty()) ++met;
   }
   EXPECT_EQ(met, 20);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CertifiedSearch, AFinerMeshThatLosesTheLimitIsSolvedAgainFromTheIndirectMotion) {
+  // The task of the random two-link test whose refined limit used to fall to a local maximum
+  // at 1.26 kg: the 20-interval mesh, warm from the indirect motion, gives 1.90 kg, and the
+  // finer mesh started from that solution lost a third of it. The indirect motion is the
+  // independent expectation: its torques, replayed open loop, carry its payload to Xf, so
+  // the limit refined from it is at least that payload (less the search's resolution).
+  OptimalControlProblem p;
+  PayloadSearchOptions o;
+  const PayloadSearchResult r = exactSearch(kPaper, {"task.q0=[32.7,-23.4]", "task.qf=[160,-29]", "task.tf=1.09"},
+                                            &p, &o);
+  ASSERT_TRUE(r.found && r.final()) << r.message;
+  const sim::ReplayResult replay = sim::replayOpenLoop(*r.final());
+  ASSERT_TRUE(replay.followsOpenLoop()) << "the indirect motion itself does not replay";
+  direct::LimitOptions lo;  // as payload-cli limit: 20 intervals first, refined to e/2
+  lo.refineTol = 0.5 * o.accuracy;
+  lo.timeCap = 60.0;
+  const direct::WarmStart warm = direct::warmStartFrom(*r.final());
+  const direct::LimitResult limit = direct::findPayloadLimit(p, lo, &warm);
+  ASSERT_TRUE(limit.ok) << limit.message;
+  EXPECT_GE(limit.mpLimit, r.mpMax - o.accuracy);
+  EXPECT_TRUE(std::any_of(limit.meshes.begin(), limit.meshes.end(),
+                          [](const direct::MeshSolve& m) { return m.restartedFromWarm; }))
+      << "no mesh was solved again (did the refinement stop losing the payload by itself?)";
+  EXPECT_TRUE(direct::replayLimit(p, limit).followsOpenLoop());
 }
 
 }  // namespace
