@@ -63,7 +63,7 @@ void ReplayRunner::start() {
     const auto begin = std::chrono::steady_clock::now();
     sim::ReplayOptions options;
     options.cancel = cancel.get();
-    options.amplificationSegments = 40;  // why it needs feedback, when it does
+    options.amplificationSegments = sim::kAmplificationSegments;  // why it needs feedback, when it does
     figures->replay = sim::replayOpenLoop(*figures->result, options);
     figures->time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     if (latest->load() != id) return;

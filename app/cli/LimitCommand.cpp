@@ -92,6 +92,7 @@ void declareFlags(FlagTable& table, LimitArguments& a) {
 
 // Per joint, by name: the largest of |q_i − q̃_i| (rad) and |q̇_i − q̇̃_i| (rad/s) of a replay.
 json jointDeviationJson(const RobotModel& model, const direct::LimitReplayResult& replay) {
+  if (!replay.ok) return nullptr;  // no replay to tf
   json j = json::object();
   for (long i = 0; i < replay.jointDeviation.size() && i < static_cast<long>(model.dof()); ++i)
     j[model.joints[static_cast<size_t>(i)].name] =

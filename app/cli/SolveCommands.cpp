@@ -127,7 +127,7 @@ json replayJson(const sim::ReplayResult& r) {
 // The replay of solve and maxpayload: with the amplification when it departs.
 sim::ReplayOptions cliReplayOptions() {
   sim::ReplayOptions options;
-  options.amplificationSegments = 40;
+  options.amplificationSegments = sim::kAmplificationSegments;
   return options;
 }
 
@@ -241,7 +241,7 @@ int maxPayloadBody(const SolveArguments& a) {
     direct::useDirectSeed(options);
   else if (a.directSeed) {  // the same seeds without the guess (the frontier settled as with it)
     direct::FixedPayloadOptions fixed;
-    fixed.frontierSettle_kg = 0.25 * options.accuracy;  // kg, e/4
+    fixed.frontierSettle_kg = direct::kFrontierSettle * options.accuracy;  // kg
     direct::useDirectSeed(options.solve, fixed);
   }
   options.onTried = [](const OcpResult& r, bool accepted) {

@@ -37,16 +37,23 @@ Eigen::VectorXd interpolate(const Eigen::VectorXd& grid, const Eigen::MatrixXd& 
   return (1.0 - w) * values.col(k) + w * values.col(k + 1);
 }
 
-Eigen::MatrixXd guessAtPoints(const WarmStart& warm, int n, int intervals, double tf) {
+// The warm start at the given times (s), as the (3n) × times columns [q; q̇; U].
+Eigen::MatrixXd guessAtTimes(const WarmStart& warm, int n, const Eigen::VectorXd& times) {
   if (warm.t.size() < 2 || warm.q.rows() != n || warm.qd.rows() != n || warm.U.rows() != n ||
       warm.q.cols() != warm.t.size() || warm.qd.cols() != warm.t.size() || warm.U.cols() != warm.t.size())
     throw std::invalid_argument("direct transcription: warm start of the wrong size");
   Eigen::MatrixXd stacked(3 * n, warm.t.size());
   stacked << warm.q, warm.qd, warm.U;
-  const int points = 2 * intervals + 1;
-  Eigen::MatrixXd out(3 * n, points);
-  for (int j = 0; j < points; ++j) out.col(j) = interpolate(warm.t, stacked, tf * j / (2.0 * intervals));
+  Eigen::MatrixXd out(3 * n, times.size());
+  for (int j = 0; j < times.size(); ++j) out.col(j) = interpolate(warm.t, stacked, times(j));
   return out;
+}
+
+// At the 2N+1 collocation points of N uniform intervals on [0, tf].
+Eigen::MatrixXd guessAtPoints(const WarmStart& warm, int n, int intervals, double tf) {
+  Eigen::VectorXd times(2 * intervals + 1);  // s
+  for (int j = 0; j <= 2 * intervals; ++j) times(j) = tf * j / (2.0 * intervals);
+  return guessAtTimes(warm, n, times);
 }
 
 }  // namespace
@@ -136,9 +143,12 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
         const double tolGuess = std::max(options.refineTol, options.refineRelTol * std::abs(mpG));  // kg
         p->setTorqueRegularisation(options.torqueRegularisation * tolGuess / (n * problem.tf));    // kg/s
       }
-      if (options.settleFraction > 0.0)
-        p->setSettledStop(options.settleFraction * options.refineTol, options.settleFraction * options.refineRelTol,
-                          options.settleWindow, options.settleDefect, options.settleMu);
+      if (options.settleFraction > 0.0) {
+        const bool fixedSpread = options.settleSpread_kg > 0.0;  // kg, else a fraction of the tolerance
+        p->setSettledStop(fixedSpread ? options.settleSpread_kg : options.settleFraction * options.refineTol,
+                          fixedSpread ? 0.0 : options.settleFraction * options.refineRelTol, options.settleWindow,
+                          options.settleDefect, options.settleMu);
+      }
       IpoptSettings settings{options.tol, options.maxIterations, timeLeft, options.exactHessian};
       settings.timingStatistics = options.timingStatistics;
       const Ipopt::ApplicationReturnStatus st = solveWithIpopt(p, settings);
@@ -163,18 +173,16 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
         times(2 * k + 1) = 0.5 * (nodes(k) + nodes(k + 1));
       }
       times(2 * intervals) = nodes(intervals);
-      Eigen::MatrixXd stacked(3 * n, warm->t.size());
-      stacked << warm->q, warm->qd, warm->U;
-      Eigen::MatrixXd fromWarm(3 * n, times.size());
-      for (int j = 0; j < times.size(); ++j) fromWarm.col(j) = interpolate(warm->t, stacked, times(j));
       const double timeLeft = options.timeCap - seconds(start);
       if (timeLeft > 0.0) {
-        auto [again, againStatus] = solveMesh(fromWarm, warm->mp, NlpMultipliers{}, timeLeft);
-        restartIterations = nlp->iterations();
-        if (isSolved(again, againStatus) && again->solutionMp() > nlp->solutionMp()) {
-          nlp = again;
+        auto [again, againStatus] = solveMesh(guessAtTimes(*warm, n, times), warm->mp, NlpMultipliers{}, timeLeft);
+        const int first = nlp->iterations();
+        const bool cancelled = options.cancel && options.cancel->load();
+        if (cancelled || (isSolved(again, againStatus) && again->solutionMp() > nlp->solutionMp())) {
+          restarted = !cancelled;
+          restartIterations = first;  // the mesh's iterations: both solves
+          nlp = again;                // cancelled: reported as such below
           status = againStatus;
-          restarted = true;
         } else {
           restartIterations = again->iterations();
         }

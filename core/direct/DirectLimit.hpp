@@ -85,9 +85,11 @@ struct LimitOptions {
   // iterations on fine meshes (the PUMA at 160 intervals: 37 iterations against > 1000).
   double tol = 1e-6;
   // Each mesh's IPOPT run also ends once mp has settled: over `settleWindow` iterations it
-  // spread by at most settleFraction·tol (tol of the refinement above, in kg) with the defects
-  // within 1e-8 (HermiteSimpsonNlp::setSettledStop). 0: IPOPT's own test only.
+  // spread by at most settleFraction·tol (tol of the refinement above, in kg; settleSpread_kg
+  // instead when positive) with the defects within settleDefect and IPOPT's barrier parameter
+  // at most settleMu (HermiteSimpsonNlp::setSettledStop). settleFraction 0: IPOPT's own test only.
   double settleFraction = 0.02;
+  double settleSpread_kg = 0.0;
   int settleWindow = 10;
   double settleDefect = 1e-8;  // rad, rad/s: the largest unscaled defect allowed to settle
   double settleMu = 1e-7;      // IPOPT's barrier parameter allowed to settle

@@ -174,8 +174,7 @@ LimitResult limitOnMesh(const OptimalControlProblem& problem, const FixedPayload
   lo.timeCap = timeCap_s;
   lo.cancel = o.cancel;
   if (o.frontierSettle_kg > 0.0) {  // FixedPayloadOptions::frontierSettle_kg
-    lo.refineTol = o.frontierSettle_kg / lo.settleFraction;  // kg: settles at a spread of frontierSettle_kg
-    lo.refineRelTol = 0.0;
+    lo.settleSpread_kg = o.frontierSettle_kg;
     lo.settleMu = 1e-5;
     lo.settleDefect = 1e-6;  // rad, rad/s: far below the seed mesh's own discretisation error
   }
@@ -284,7 +283,7 @@ void useDirectSeed(OcpSolveOptions& options, const FixedPayloadOptions& fixed) {
 
 void useDirectSeed(PayloadSearchOptions& options, const FixedPayloadOptions& given) {
   FixedPayloadOptions fixed = given;
-  if (!(fixed.frontierSettle_kg > 0.0)) fixed.frontierSettle_kg = 0.25 * options.accuracy;  // kg, e/4
+  if (fixed.frontierSettle_kg == 0.0) fixed.frontierSettle_kg = kFrontierSettle * options.accuracy;  // kg
   auto frontier = std::make_shared<Frontier>();
   options.solve.seed = seedProviderOn(fixed, frontier);
   if (!fixed.frontier) return;

@@ -37,6 +37,10 @@ struct PayloadSearchOptions;
 
 namespace payload::direct {
 
+// The frontier's settled spread as a fraction of the search's accuracy e
+// (FixedPayloadOptions::frontierSettle_kg).
+constexpr double kFrontierSettle = 0.25;
+
 struct FixedPayloadOptions {
   int intervals = 40;          // N, uniform mesh (2N+1 collocation points)
   int maxIterations = 1000;    // IPOPT iterations per start
@@ -47,8 +51,8 @@ struct FixedPayloadOptions {
   bool frontier = true;
   // The frontier's limit on the seed mesh is a guess and a cutoff, not the arm's limit: its
   // IPOPT run settles once mp spread by at most this much over 10 iterations with μ ≤ 1e-5
-  // and the defects within 1e-6 (LimitOptions::settle*), kg. 0: the limit's own settled stop.
-  // useDirectSeed(PayloadSearchOptions&) sets it to e/4 when 0.
+  // and the defects within 1e-6 rad, rad/s (LimitOptions::settle*), kg. 0 or less: the limit's
+  // own settled stop; useDirectSeed(PayloadSearchOptions&) sets 0 to kFrontierSettle·e.
   double frontierSettle_kg = 0.0;
   const std::atomic<bool>* cancel = nullptr;
 };

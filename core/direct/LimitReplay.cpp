@@ -125,6 +125,7 @@ LimitReplayResult replayLimit(const OptimalControlProblem& problem, const LimitR
     }
     out.terminalMaxAbs = std::max((x.head(n) - problem.qf).cwiseAbs().maxCoeff(),
                                   (x.tail(n) - problem.qdf).cwiseAbs().maxCoeff());
+    out.steps = integrator.totalSteps();  // the replay's own, not the local replays' below
     const bool wantPhi = options.amplification &&
                          (!options.amplificationOnlyWhenDeparting || out.maxDeviation() > kOpenLoopTolerance);
     if (options.local || wantPhi) {  // each interval from the transcription's state at its start
@@ -150,7 +151,6 @@ LimitReplayResult replayLimit(const OptimalControlProblem& problem, const LimitR
         out.amplification = Eigen::JacobiSVD<Eigen::MatrixXd>(PhiTotal).singularValues()(0);
       if (!options.local) out.localDeviation.resize(0);
     }
-    out.steps = integrator.totalSteps();
     out.ok = std::isfinite(out.maxDeviation()) && std::isfinite(out.terminalMaxAbs);
     if (!out.ok) out.message = "non-finite replay";
   } catch (const std::exception& error) {

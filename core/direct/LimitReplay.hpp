@@ -41,7 +41,7 @@ struct LimitReplayResult {
   // Open-loop amplification: the largest singular value of Φ(tf, 0) = Φ_N−1 ⋯ Φ_0, Φ_k the
   // state transition matrix ∂x(t_k+1)/∂x(t_k) of the arm under the motion's torque U(t),
   // linearised about the motion (each interval from the transcription's state at its start).
-  // A state error δ at t = 0 can grow to amplification·δ by tf, whatever integrator or model
+  // A state error δ at t = 0 can grow to amplification·δ by tf, whatever integrator
   // replays the torques: far above kOpenLoopTolerance / 1e-8, no open-loop execution can
   // follow the motion. NaN unless asked for.
   double amplification = nan;

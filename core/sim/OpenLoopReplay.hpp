@@ -25,12 +25,17 @@ struct OcpResult;
 
 namespace sim {
 
+// The segments of ReplayOptions::amplificationSegments that payload-cli and the GUI use.
+constexpr int kAmplificationSegments = 40;
+
 struct ReplayOptions {
   double relTol = 1e-10;    // CVODE relative tolerance
   double absTol = 1e-12;    // CVODE absolute tolerance (rad, rad/s)
   int outputPoints = 2000;  // at least this many points compared with the BVP trajectory
   long maxSteps = 200000;
-  const std::atomic<bool>* cancel = nullptr;  // polled by the integrator; ok = false when set
+  // Polled by the integrator: ok = false when set during the replay; set during the
+  // amplification's integration, the amplification alone is NaN.
+  const std::atomic<bool>* cancel = nullptr;
   // Also the open-loop amplification (ReplayResult::amplification) over this many equal
   // segments; 0: not computed.
   int amplificationSegments = 0;

@@ -94,9 +94,9 @@ TEST(CertifiedSearch, RandomTwoLinkTasksMeetTheDirectLimit) {
 namespace {
 
 TEST(CertifiedSearch, AFinerMeshThatLosesTheLimitIsSolvedAgainFromTheIndirectMotion) {
-  // The task of the random two-link test whose refined limit used to fall to a local maximum
-  // at 1.26 kg: the 20-interval mesh, warm from the indirect motion, gives 1.90 kg, and the
-  // finer mesh started from that solution lost a third of it. The indirect motion is the
+  // A task of the random two-link test: the 20-interval mesh, warm from the indirect motion,
+  // gives 1.90 kg; the 38-interval mesh started from that solution alone falls to a local
+  // maximum at 1.26 kg, a third lower. The indirect motion is the
   // independent expectation: its torques, replayed open loop, carry its payload to Xf, so
   // the limit refined from it is at least that payload (less the search's resolution).
   OptimalControlProblem p;

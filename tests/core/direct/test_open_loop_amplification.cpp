@@ -135,4 +135,35 @@ TEST(OpenLoopAmplification, TheDirectAndTheIndirectReplayAgreeOnOneMotion) {
   EXPECT_NEAR(direct.amplification, indirect.amplification, 1e-3 * indirect.amplification);
 }
 
+TEST(OpenLoopAmplification, IsTheGrowthOfAStartErrorOnAMovingArm) {
+  // On a moving arm the pieces' Φ differ and their order matters: σ_max(Φ(tf, 0)) against
+  // Φ by central differences of whole replays from perturbed start states X0 ± δ e_j.
+  const auto paper = payload::bvptest::loadPaperCase({"weights.W2=0.05", "payload.mp=4", "solver.tol=1e-4"});
+  const OcpResult solved = solveOcp(paper.problem, paper.options(SolverMethod::Collocation));
+  ASSERT_TRUE(solved.converged()) << solved.bvp.message;
+  sim::ReplayOptions options;
+  options.amplificationSegments = sim::kAmplificationSegments;
+  options.amplificationOnlyWhenDeparting = false;
+  const sim::ReplayResult nominal = sim::replayOpenLoop(solved, options);
+  ASSERT_TRUE(nominal.followsOpenLoop()) << nominal.message;
+  const int n = solved.dof();
+  const double delta = 1e-6;  // rad, rad/s
+  Eigen::MatrixXd Phi(2 * n, 2 * n);
+  for (int j = 0; j < 2 * n; ++j) {
+    Eigen::VectorXd end[2];
+    for (int side = 0; side < 2; ++side) {
+      OcpResult moved = solved;
+      const double d = side == 0 ? delta : -delta;
+      (j < n ? moved.problem.q0(j) : moved.problem.qd0(j - n)) += d;
+      const sim::ReplayResult r = sim::replayOpenLoop(moved);
+      ASSERT_TRUE(r.ok) << r.message;
+      end[side] = r.x.col(r.x.cols() - 1);
+    }
+    Phi.col(j) = (end[0] - end[1]) / (2.0 * delta);
+  }
+  const double expected = largestSingularValue(Phi);
+  EXPECT_GT(expected, 1.0);
+  EXPECT_NEAR(nominal.amplification, expected, 2e-3 * expected);
+}
+
 }  // namespace
