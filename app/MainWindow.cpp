@@ -494,6 +494,7 @@ void MainWindow::requestSolve(bool debounce, bool cold) {
     }
     panel_->setMaxPayloadBusy(panel_->maxPayloadLabel()->text().section(QStringLiteral("  ("), 0, 0) +
                               tr("  (stale, recomputing…)"));
+    ++problemGeneration_;
     liveTimer_.start();
   }
 }

@@ -219,7 +219,8 @@ class MainWindow : public QMainWindow {
   void buildMapUi();
   void loadMapCell(const std::shared_ptr<const widgets::MapRunInfo>& run, const MapCell& cell, double mpMax);
   void onDirectLimit(const std::shared_ptr<const widgets::LimitRun>& run);
-  void requestTruth();
+  // `known`: the search of the project's formulation for the current settings, when one is done.
+  void requestTruth(widgets::SearchResultPtr known = nullptr);
   void onTruth(quint64 id, widgets::TruthPtr truth);
   void showLimitMotion();
   void clearSearchOverlays();
@@ -298,6 +299,12 @@ class MainWindow : public QMainWindow {
   // accepts hundreds a second, and redrawing every overlay for each would freeze the window.
   QTimer searchPlotTimer_;
   bool liveMaxPayload_ = true;
+  // The box's three figures wait for the live search of the same settings: it runs alone
+  // (IPOPT solves one at a time in the process) and its result is the box's figure for the
+  // project's formulation. problemGeneration_ counts the changes that restart the live search;
+  // truthAfterLive_ is the generation whose live search will request the figures (−1: none).
+  long long problemGeneration_ = 0;
+  long long truthAfterLive_ = -1;
   double searchStep_ = 0.5, searchAccuracy_ = 0.01;  // kg, for the progress bar
   QTimer playTimer_;
   double playTime_ = 0.0;  // s

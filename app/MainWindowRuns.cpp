@@ -81,15 +81,19 @@ void MainWindow::setLiveMaxPayload(bool on) {
 
 void MainWindow::startLiveSearch() {
   if (!liveMaxPayload_) return;
-  requestTruth();
-  if (controller_->searchRunning() && controller_->runningSearchKind() == SearchKind::Explicit) return;
   QString why;
   const auto problem = currentProblem(&why);
-  if (!problem) return;
+  if (!problem || (controller_->searchRunning() && controller_->runningSearchKind() == SearchKind::Explicit)) {
+    requestTruth();
+    return;
+  }
+  // The three figures once this search is done (onSearchFinished), with its result as the
+  // figure of the project's formulation.
+  truthAfterLive_ = problemGeneration_;
   controller_->requestSearch(SearchKind::Live, *problem, payloadSearchOptionsFrom(project_.solver));
 }
 
-void MainWindow::requestTruth() {
+void MainWindow::requestTruth(widgets::SearchResultPtr known) {
   QString why;
   const auto problem = currentProblem(&why);
   if (!problem) return;
@@ -103,7 +107,7 @@ void MainWindow::requestTruth() {
   limit.intervals = 40;
   limit.maxIntervals = 160;
   limit.timeCap = std::min(120.0, project_.solver.search.timeCap);
-  controller_->requestTruth(*problem, payloadSearchOptionsFrom(project_.solver), limit);
+  controller_->requestTruth(*problem, payloadSearchOptionsFrom(project_.solver), limit, std::move(known));
 }
 
 void MainWindow::onTruth(quint64, TruthPtr truth) {
@@ -208,6 +212,13 @@ void MainWindow::onSearchFinished(quint64 id, SearchKind kind, SearchResultPtr r
   if (id != controller_->latestSearchId()) return;  // superseded
   const PayloadSearchResult& r = *result;
   const bool cancelled = r.status == "cancelled";
+  if (kind == SearchKind::Live && truthAfterLive_ >= 0) {
+    // The settings have not changed since this search started: its result stands for the
+    // project's formulation in the box, and the other two figures are computed now.
+    const bool current = truthAfterLive_ == problemGeneration_ && !cancelled;
+    truthAfterLive_ = -1;
+    if (current) requestTruth(result);
+  }
   if (kind == SearchKind::Explicit) {
     progressLabel_->clear();
     path_->setIterate({});

@@ -219,13 +219,14 @@ quint64 SolverController::requestSearch(SearchKind kind, const OptimalControlPro
 
 quint64 SolverController::requestTruth(const OptimalControlProblem& problem,
                                        const PayloadSearchOptions& options,
-                                       const direct::LimitOptions& limit) {
+                                       const direct::LimitOptions& limit, SearchResultPtr known) {
   if (runningTruthCancel_) runningTruthCancel_->store(true);
   auto request = std::make_shared<TruthRequest>();
   request->id = ++truthId_;
   request->problem = problem;
   request->options = workerSearchOptions(options);
   request->limit = limit;
+  request->known = std::move(known);
   request->limit.progress = nullptr;
   request->limit.cancel = nullptr;
   runningTruthCancel_ = request->cancel;

@@ -33,8 +33,10 @@ class SolverController : public QObject {
   void cancelSolve();
   // The maximum-payload box's three figures (PayloadTruth) in a thread of their own,
   // cancelling a running request; `limit`: the direct limit's settings.
+  // `known`: the search of problem.costates with these options, already made (it is used, not
+  // repeated).
   quint64 requestTruth(const OptimalControlProblem& problem, const PayloadSearchOptions& options,
-                       const direct::LimitOptions& limit);
+                       const direct::LimitOptions& limit, SearchResultPtr known = nullptr);
   void cancelTruth();
   quint64 latestTruthId() const { return truthId_; }
   bool truthRunning() const { return truthRunning_; }

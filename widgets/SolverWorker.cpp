@@ -164,6 +164,10 @@ void SolverWorker::truth(TruthRequestPtr request) {
   truth->accuracy = request->options.accuracy;
   const std::atomic<bool>* cancel = request->cancel.get();
   for (const CostateFormulation f : {CostateFormulation::Paper, CostateFormulation::Exact}) {
+    if (request->known && f == request->problem.costates) {  // the live search of these settings
+      (f == CostateFormulation::Paper ? truth->paper : truth->exact) = *request->known;
+      continue;
+    }
     OptimalControlProblem problem = request->problem;
     problem.costates = f;
     PayloadSearchOptions options = request->options;

@@ -40,6 +40,9 @@ struct TruthRequest {
   OptimalControlProblem problem;
   PayloadSearchOptions options;  // of the project; the formulation is set per search
   direct::LimitOptions limit;
+  // The search of problem.costates with these options when it is already made (the live
+  // search of the same settings): taken as it is instead of searching again.
+  SearchResultPtr known;
   std::shared_ptr<std::atomic<bool>> cancel = std::make_shared<std::atomic<bool>>(false);
 };
 using TruthRequestPtr = std::shared_ptr<const TruthRequest>;

@@ -3,6 +3,8 @@
 #include "StudioTestSupport.hpp"
 #include "app/ProjectSession.hpp"
 
+#include "core/direct/DirectSeed.hpp"
+#include "core/io/ProjectOptions.hpp"
 #include "core/io/TrajectoryCsv.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "widgets/ParameterPanel.hpp"
@@ -107,6 +109,42 @@ class StudioSearchTest : public QObject {
     const double before = first.section(QLatin1Char(' '), 2, 2).toDouble();
     const double after = label->text().section(QLatin1Char(' '), 2, 2).toDouble();
     QVERIFY2(after > before, qPrintable(first + QStringLiteral(" → ") + label->text()));
+  }
+
+  void theBoxTakesTheLiveSearchAfterItFinishes() {
+    // After a change the live search runs alone and the box's figure for the project's
+    // formulation is that search itself (its very solutions, not a second search), the other
+    // two computed after it. Independent expectation: core's own search of the same settings.
+    app::MainWindow window;
+    window.show();
+    QVERIFY(test::waitForSolution(window));
+    QSignalSpy truths(&window, &app::MainWindow::payloadTruthShown);
+    QVERIFY(truths.wait(120000 * kTimeFactor));  // the figures of the opening project
+    QSignalSpy finished(&window, &app::MainWindow::searchFinished);
+    truths.clear();
+    window.panel()->tf()->spinBox()->setValue(1.2);
+    QVERIFY(truths.wait(120000 * kTimeFactor));
+    widgets::SearchResultPtr live;
+    for (const QList<QVariant>& f : finished)
+      if (f.at(0).value<widgets::SearchKind>() == widgets::SearchKind::Live)
+        live = f.at(1).value<widgets::SearchResultPtr>();
+    QVERIFY(live && live->found);
+    const widgets::TruthPtr truth = truths.takeLast().at(0).value<widgets::TruthPtr>();
+    QVERIFY(truth);
+    const Project project = window.currentProject();
+    const PayloadSearchResult& shown =
+        project.solver.costates == CostateFormulation::Exact ? truth->exact : truth->paper;
+    QVERIFY(!shown.runs.empty() && !live->runs.empty());
+    QCOMPARE(shown.runs.back().get(), live->runs.back().get());  // the same solution object
+    QCOMPARE(shown.mpMax, live->mpMax);
+
+    PayloadSearchOptions options = payloadSearchOptionsFrom(project.solver);
+    direct::useDirectSeed(options);
+    const OptimalControlProblem problem = live->runs.front()->problem;  // the task at tf = 1.2 s
+    QCOMPARE(problem.tf, 1.2);
+    const PayloadSearchResult core = findMaxPayload(problem, options);
+    QCOMPARE(core.mpMax, live->mpMax);
+    QCOMPARE(core.solves, live->solves);
   }
 
   void cancelStopsSearchWithin100ms() {
