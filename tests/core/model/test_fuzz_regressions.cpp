@@ -44,6 +44,15 @@ std::string meshRefusal(const std::string& text, const char* format) {
   return error;
 }
 
+// A DAE input saved before finding 17: refused whole as non-UTF-8 at `byte` (refused first
+// since finding 17), and its ASCII copy by the check the input was saved for.
+void expectSavedDaeRefusals(const char* file, int byte, const std::string& asciiProblem) {
+  SCOPED_TRACE(file);
+  const std::string saved = payload::testing::regressionInput(file);
+  EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"), "DAE: not UTF-8 text (byte " + std::to_string(byte) + ")");
+  EXPECT_EQ(payload::daeProblem(asciiDae(saved)), asciiProblem);
+}
+
 std::string urdfError(const std::string& xml) {
   try {
     (void)payload::loadUrdfString(xml, {}, "loop.urdf");
@@ -191,11 +200,8 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
   EXPECT_EQ(meshRefusal(withoutFormatLine(unresolved), "dae"),
             "DAE: <instance_visual_scene> refers to '#scene', which is not defined");
   // A third: the scene's instance has no url at all.
-  const std::string noUrl =
-      payload::testing::regressionInput("mesh/leak-assimp-dae-instance-without-url.dae.txt");
-  EXPECT_EQ(meshRefusal(withoutFormatLine(noUrl), "dae"),
-            "DAE: not UTF-8 text (byte 1235)");  // refused first since finding 17
-  EXPECT_EQ(payload::daeProblem(asciiDae(noUrl)), "DAE: <instance_visual_scene> has no url attribute");
+  expectSavedDaeRefusals("mesh/leak-assimp-dae-instance-without-url.dae.txt", 1235,
+                         "DAE: <instance_visual_scene> has no url attribute");
   // fuzz_mesh (crash, SEGV in Assimp): a <float_array> without its count attribute.
   const std::string noCount =
       payload::testing::regressionInput("mesh/crash-assimp-dae-float-array-without-count.dae.txt");
@@ -212,12 +218,8 @@ TEST(FuzzRegression, DaeWithBadNumberListIsRefusedBeforeAssimp) {
   const std::string shortMatrix =
       payload::testing::regressionInput("mesh/leak-assimp-dae-matrix-15-values.dae.txt");
   EXPECT_EQ(meshRefusal(withoutFormatLine(shortMatrix), "dae"), "DAE: <matrix> needs 16 numbers, has 15");
-  const std::string external =
-      payload::testing::regressionInput("mesh/leak-assimp-dae-url-not-local.dae.txt");
-  EXPECT_EQ(meshRefusal(withoutFormatLine(external), "dae"),
-            "DAE: not UTF-8 text (byte 119)");  // refused first since finding 17
-  EXPECT_EQ(payload::daeProblem(asciiDae(external)),
-            "DAE: <instance_visual_scene> url must be \"#id\" in this file");
+  expectSavedDaeRefusals("mesh/leak-assimp-dae-url-not-local.dae.txt", 119,
+                         "DAE: <instance_visual_scene> url must be \"#id\" in this file");
   EXPECT_TRUE(
       payload::readMeshBuffer("<COLLADA><node>", "dae", Eigen::Vector3d::Ones(), &error).vertices.empty());
   EXPECT_EQ(error.rfind("DAE: not well-formed XML", 0), 0u) << error;
@@ -374,12 +376,8 @@ TEST(FuzzRegression, DaeWithAControlCharacterIsRefusedBeforeAssimp) {
 // memory under fuzz_mesh before this check): "1e0" in a <p>, a <triangles>, <polylist> or <lines>
 // count of 10⁹, a <vcount> summing to 10⁹, an <input> offset of 10⁹.
 TEST(FuzzRegression, DaeIndexListsAndSizesAreCheckedBeforeAssimp) {
-  const std::string saved =
-      payload::testing::regressionInput("mesh/oom-assimp-dae-dot-in-index-list.dae.txt");
-  EXPECT_EQ(meshRefusal(withoutFormatLine(saved), "dae"),
-            "DAE: not UTF-8 text (byte 93)");  // refused first since finding 17
-  EXPECT_EQ(payload::daeProblem(asciiDae(saved)),
-            "DAE: <p> holds '3.', not a whole number of at most 2147483647");
+  expectSavedDaeRefusals("mesh/oom-assimp-dae-dot-in-index-list.dae.txt", 93,
+                         "DAE: <p> holds '3.', not a whole number of at most 2147483647");
   const std::string head =
       "<COLLADA><library_geometries><geometry id=\"g\"><mesh><source id=\"s\"><float_array id=\"a\" "
       "count=\"9\">0 0 0 1 0 0 0 1 0</float_array><technique_common><accessor source=\"#a\" count=\"3\" "
