@@ -70,10 +70,11 @@ void deviation(const HsInterpolant& motion, int k, double t, const Eigen::Vector
   HsInterpolant::Sample s;
   motion.evaluate(k, std::clamp((t - motion.node(k)) / motion.width(k), 0.0, 1.0), s);
   const long n = s.q.size();
-  const Eigen::VectorXd eq = (x.head(n) - s.q).cwiseAbs(), eqd = (x.tail(n) - s.qd).cwiseAbs();
-  dq = eq.maxCoeff();
-  dqd = eqd.maxCoeff();
-  if (perJoint) *perJoint = perJoint->cwiseMax(eq.cwiseMax(eqd));
+  dq = (x.head(n) - s.q).cwiseAbs().maxCoeff();
+  dqd = (x.tail(n) - s.qd).cwiseAbs().maxCoeff();
+  if (perJoint)
+    for (long i = 0; i < n; ++i)
+      (*perJoint)(i) = std::max({(*perJoint)(i), std::abs(x(i) - s.q(i)), std::abs(x(n + i) - s.qd(i))});
 }
 
 }  // namespace
