@@ -11,7 +11,7 @@ LoadedProject loadProjectForCli(const std::string& path, const std::vector<std::
   LoadedProblem loaded = loadProblemFile(path, overrides);
   if (notes)
     for (const auto& line : loaded.log) std::fprintf(stderr, "note: %s\n", line.c_str());
-  return {std::move(loaded.project), std::move(loaded.problem)};
+  return {std::move(loaded.project), std::move(loaded.problem), std::move(loaded.urdfModel)};
 }
 
 int wholeNumber(const std::string& flag, const std::string& text, int lo, int hi) {

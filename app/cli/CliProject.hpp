@@ -16,6 +16,7 @@ namespace payload::cli {
 struct LoadedProject {
   Project project;
   OptimalControlProblem problem;
+  std::shared_ptr<const RobotModel> urdfModel;  // the URDF as loaded (LoadedProblem::urdfModel)
 };
 LoadedProject loadProjectForCli(const std::string& path, const std::vector<std::string>& overrides,
                                 bool notes = true);

@@ -9,6 +9,7 @@
 #include "core/direct/ParameterSweep.hpp"
 #include "core/io/AtomicFile.hpp"
 #include "core/io/ProjectOptions.hpp"
+#include "core/io/ProjectProblem.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -119,12 +120,24 @@ int body(const SweepArguments& a) {
   // Load every point first (serially): a bad key or value fails before any solve.
   std::vector<direct::SweepJob> jobs;
   std::vector<std::string> jobValue, jobCostates;
+  // Points that load the URDF alike share the first such point's model: what is kept per arm
+  // and task (the direct limit from the path, core/direct/PathLimitCache.hpp) then serves every
+  // point of a sweep over weights or formulations. The numbers are those of separate loads.
+  std::vector<LoadedProject> arms;
   for (const auto& v : a.values) {
     for (size_t f = 0; f < formulations.size(); ++f) {
       std::vector<std::string> overrides = a.overrides;
       if (!formulations[f].empty()) overrides.push_back("solver.costates=\"" + formulations[f] + "\"");
       overrides.push_back(a.param + "=" + v);
-      const LoadedProject l = loadProjectForCli(a.project, overrides, jobs.empty());
+      LoadedProject l = loadProjectForCli(a.project, overrides, jobs.empty());
+      bool shared = false;
+      for (const LoadedProject& arm : arms) {
+        if (!sameUrdfLoad(arm.project, l.project)) continue;
+        l.problem = problemFromProject(l.project, arm.urdfModel);
+        shared = true;
+        break;
+      }
+      if (!shared && arms.size() < 8) arms.push_back(l);
       direct::SweepJob job;
       job.label = a.param + "=" + v;
       job.problem = l.problem;

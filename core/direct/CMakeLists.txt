@@ -10,6 +10,7 @@ target_sources(payload_direct PRIVATE
   LimitReplay.cpp
   LimitTrajectory.cpp
   MeshRefinement.cpp
+  PathLimitCache.cpp
   ParameterSweep.cpp
   SearchEnd.cpp
 )

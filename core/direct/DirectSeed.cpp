@@ -4,6 +4,7 @@
 
 #include "core/direct/HermiteSimpsonNlp.hpp"
 #include "core/direct/IpoptSolve.hpp"
+#include "core/direct/PathLimitCache.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -136,20 +137,6 @@ OcpResult indirectStartFrom(const OptimalControlProblem& problem, const FixedPay
 
 namespace {
 
-// What decides whether a payload can be carried at all: the arm, the task and the motors
-// and the joint limits enforced (not the weights or the costate formulation, which only pick
-// among feasible motions).
-std::vector<double> feasibilityKey(const OptimalControlProblem& p) {
-  std::vector<double> key;
-  for (const Eigen::VectorXd* v : {&p.q0, &p.qf, &p.qd0, &p.qdf, &p.stallTorque, &p.noLoadSpeed})
-    key.insert(key.end(), v->data(), v->data() + v->size());
-  for (double v : {p.tf, p.torqueScale, p.speedScale, p.gravityScale}) key.push_back(v);
-  // The URDF limits enforced (bounds of the transcription).
-  for (bool b : {p.constraints.jointPosition, p.constraints.jointVelocity, p.constraints.torque})
-    key.push_back(b ? 1.0 : 0.0);
-  return key;
-}
-
 // The direct method's payload limit on the seed mesh, computed once per arm, task and motors
 // (MaxPayloadSearch tries many payloads of one problem).
 struct Frontier {
@@ -178,7 +165,7 @@ LimitResult limitOnMesh(const OptimalControlProblem& problem, const FixedPayload
     lo.settleMu = 1e-5;
     lo.settleDefect = 1e-6;  // rad, rad/s: far below the seed mesh's own discretisation error
   }
-  return findPayloadLimit(problem, lo, start);
+  return start ? findPayloadLimit(problem, lo, start) : pathLimit(problem, lo);  // PathLimitCache.hpp
 }
 
 // The seed mesh for `problem`: a longer task gets proportionally more intervals (h of the

@@ -3,8 +3,11 @@
 #include "core/model/UrdfLoader.hpp"
 
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <numbers>
 #include <string>
+#include <vector>
 
 namespace payload {
 
@@ -20,6 +23,35 @@ Eigen::VectorXd toSi(const std::vector<double>& values, const RobotModel& model)
                        : values[static_cast<size_t>(i)] * std::numbers::pi / 180.0;
   }
   return out;
+}
+
+// The base model with the rotor inertias `armature` (kg·m², per joint; empty: as loaded) and
+// the dynamics kernel `kernel`. Problems built from the same project share one copy while any
+// of them lives, so that what is keyed on the model's identity (the direct limit kept for the
+// process, core/direct/PathLimitCache.hpp) recognises the arm when only the weights changed.
+std::shared_ptr<const RobotModel> derivedModel(const std::shared_ptr<const RobotModel>& base,
+                                               const std::vector<double>& armature, DynamicsKernel kernel) {
+  struct Entry {
+    std::weak_ptr<const RobotModel> base, derived;
+    std::vector<double> armature;
+    DynamicsKernel kernel;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> entries;  // a few at a time: one per project open
+  const std::lock_guard lock(mutex);
+  auto sameBase = [&](const Entry& e) { return !e.base.owner_before(base) && !base.owner_before(e.base); };
+  std::erase_if(entries, [](const Entry& e) { return e.derived.expired(); });
+  for (const Entry& e : entries) {
+    if (sameBase(e) && e.armature == armature && e.kernel == kernel) {
+      if (auto d = e.derived.lock()) return d;
+    }
+  }
+  auto copy = std::make_shared<RobotModel>(*base);
+  for (size_t i = 0; i < armature.size() && i < copy->joints.size(); ++i) copy->joints[i].armature = armature[i];
+  copy->dynamicsKernel = kernel;
+  std::shared_ptr<const RobotModel> derived = copy;
+  entries.push_back(Entry{base, derived, armature, kernel});
+  return derived;
 }
 
 }  // namespace
@@ -62,22 +94,19 @@ OptimalControlProblem problemFromProject(const Project& project, std::shared_ptr
                      std::to_string(joint.effort) + ", no-load speed " + std::to_string(joint.velocity));
     }
   }
-  // Motor rotor inertias belong to the arm's dynamics: a copy of the model carries them.
-  bool armature = false;
-  for (const auto& entry : project.motors) armature = armature || entry.second.rotorInertia > 0.0;
-  if (armature) {
-    auto withRotors = std::make_shared<RobotModel>(*model);
-    for (auto& joint : withRotors->joints) {
-      const auto entry = project.motors.find(joint.name);
-      if (entry != project.motors.end()) joint.armature = entry->second.rotorInertia;
-    }
-    model = withRotors;
+  // Motor rotor inertias and the dynamics kernel belong to the arm's dynamics: a copy of the
+  // model carries them (derivedModel: one copy per model and settings).
+  std::vector<double> armature;
+  armature.reserve(static_cast<size_t>(n));
+  bool withRotors = false;
+  for (const auto& joint : model->joints) {
+    const auto entry = project.motors.find(joint.name);
+    const bool given = entry != project.motors.end() && entry->second.rotorInertia > 0.0;
+    armature.push_back(given ? entry->second.rotorInertia : joint.armature);
+    withRotors = withRotors || given;
   }
-  if (project.solver.dynamics != model->dynamicsKernel) {  // solver.dynamics
-    auto withKernel = std::make_shared<RobotModel>(*model);
-    withKernel->dynamicsKernel = project.solver.dynamics;
-    model = withKernel;
-  }
+  if (withRotors || project.solver.dynamics != model->dynamicsKernel)
+    model = derivedModel(model, withRotors ? armature : std::vector<double>{}, project.solver.dynamics);
   p.q0 = toSi(project.task.q0Degrees, *model);
   p.qf = toSi(project.task.qfDegrees, *model);
   p.qd0 = toSi(project.task.qd0Degrees, *model);
@@ -130,6 +159,11 @@ UrdfOptions urdfOptionsFromProject(const Project& project) {
   return urdf;
 }
 
+bool sameUrdfLoad(const Project& a, const Project& b) {
+  return a.urdfPath == b.urdfPath && a.tipLink == b.tipLink && a.payloadOffset == b.payloadOffset &&
+         a.gravity == b.gravity && a.lockedJoints == b.lockedJoints;
+}
+
 LoadedProblem loadProblemFile(const std::string& projectPath, const std::vector<std::string>& overrides) {
   LoadedProblem out;
   out.project = loadProjectFile(projectPath, overrides);
@@ -140,6 +174,7 @@ LoadedProblem loadProblemFile(const std::string& projectPath, const std::vector<
                       std::to_string(prismatic ? locked.position : locked.position * 180.0 / std::numbers::pi) +
                       (prismatic ? " m" : " deg") + ": " + locked.reason);
   }
+  out.urdfModel = model;
   out.problem = problemFromProject(out.project, std::move(model), &out.log);
   return out;
 }

@@ -24,12 +24,17 @@ OptimalControlProblem problemFromProject(const Project& project, std::shared_ptr
 // of joints off the chain (model.lockedJoints, degrees for revolute joints).
 UrdfOptions urdfOptionsFromProject(const Project& project);
 
+// Whether two projects load their URDF alike: the same file and the same loader options
+// (urdfOptionsFromProject). Such projects can share one loaded model.
+bool sameUrdfLoad(const Project& a, const Project& b);
+
 // A project file with overrides ("KEY=VALUE"), its URDF loaded as the project says, and
 // the problem they describe: what payload-cli and the tests load. Throws ProjectError or
 // ModelError naming the key, file, link or joint.
 struct LoadedProblem {
   Project project;
   OptimalControlProblem problem;
+  std::shared_ptr<const RobotModel> urdfModel;  // the URDF as loaded (problem.model may be a copy with rotor inertias)
   std::vector<std::string> log;  // notes, e.g. motors taken from URDF limits
 };
 LoadedProblem loadProblemFile(const std::string& projectPath, const std::vector<std::string>& overrides = {});

@@ -4,8 +4,8 @@
 //   - the worst event-loop stall: lateness of a 5 ms QTimer (goal ≤ 50 ms);
 //   - distinct solutions drawn per second (goal ≥ 10);
 //   - the time from the slider's release to the live maximum payload on screen (goal ≤ 1 s),
-//     waiting up to 120 s for it.
-// Run: QT_QPA_PLATFORM=offscreen build/bin/bench_gui_responsiveness [seconds] [PROJECT]
+//     waiting up to 120 s for it; with RELEASES, the drag and release are repeated that often.
+// Run: QT_QPA_PLATFORM=offscreen build/bin/bench_gui_responsiveness [seconds] [PROJECT] [RELEASES]
 #include "app/MainWindow.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
 #include "widgets/ParameterPanel.hpp"
@@ -22,6 +22,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <vector>
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IONBF, 0);  // every line out even if the window's exit is slow
@@ -30,6 +32,7 @@ int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 5.0;
 
   const QString project = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QString();
+  const int releases = argc > 3 ? std::max(1, std::atoi(argv[3])) : 1;
 
   payload::app::MainWindow window;
   window.setLiveMaxPayload(true);  // as a user has it: the live maximum payload runs too
@@ -73,7 +76,6 @@ int main(int argc, char** argv) {
   probe.start();
 
   QSlider* slider = window.panel()->weight(QStringLiteral("W2"), 0)->slider();
-  slider->setSliderDown(true);
   int position = 0, direction = 1;
   QTimer drag;
   drag.setInterval(16);  // ms, one mouse move per frame
@@ -83,29 +85,41 @@ int main(int argc, char** argv) {
     slider->setValue(position);
   });
   // The live maximum payload of the last slider position: the first live search to finish
-  // after the release (the ones started during the drag are cancelled or superseded).
-  qint64 released = -1, liveShown = -1;
-  double liveMpMax = NAN;
+  // after each release (the ones started during the drag are cancelled or superseded). After
+  // the first, the drag starts again, `releases` times in all: a later release finds what the
+  // earlier searches on the same arm and task left (the direct limit from the path).
+  std::vector<double> liveAfter, liveMpMax;  // s after each release, kg
+  qint64 released = -1;
+  double elapsed = 0.0;
+  std::function<void()> startDrag;
   QObject::connect(&window, &payload::app::MainWindow::searchFinished, &window,
                    [&](payload::widgets::SearchKind kind, const payload::widgets::SearchResultPtr& r) {
-                     if (kind != payload::widgets::SearchKind::Live || released < 0 || liveShown >= 0) return;
-                     liveShown = clock.elapsed();
-                     if (r && r->found) liveMpMax = r->mpMax;
-                     QCoreApplication::quit();
+                     if (kind != payload::widgets::SearchKind::Live || released < 0) return;
+                     liveAfter.push_back((clock.elapsed() - released) / 1000.0);
+                     liveMpMax.push_back(r && r->found ? r->mpMax : NAN);
+                     released = -1;
+                     if (static_cast<int>(liveAfter.size()) >= releases) {
+                       QCoreApplication::quit();
+                     } else {
+                       startDrag();
+                     }
                    });
-  const qint64 start = clock.elapsed();
-  double elapsed = 0.0;
-  drag.start();
-  QTimer::singleShot(static_cast<int>(seconds * 1000), &application, [&] {
-    drag.stop();
-    // Released one step off the drag's grid (it moves in steps of 4), at a W2 no search has
-    // seen, so the live maximum payload is computed anew rather than taken from a cache.
-    slider->setValue(position + 1);
-    slider->setSliderDown(false);
-    elapsed = (clock.elapsed() - start) / 1000.0;
-    released = clock.elapsed();
-    QTimer::singleShot(120000, &application, [] { QCoreApplication::quit(); });
-  });
+  startDrag = [&] {
+    slider->setSliderDown(true);
+    drag.start();
+    QTimer::singleShot(static_cast<int>(seconds * 1000), &application, [&] {
+      drag.stop();
+      // Released one step off the drag's grid (it moves in steps of 4), at a W2 no search has
+      // seen, so the live maximum payload is computed anew rather than taken from a cache.
+      slider->setValue(position + 1);
+      slider->setSliderDown(false);
+      elapsed += seconds;
+      released = clock.elapsed();
+    });
+  };
+  QTimer::singleShot(static_cast<int>(1000 * (seconds + 120) * releases), &application,
+                     [] { QCoreApplication::quit(); });
+  startDrag();
   QApplication::exec();
   std::printf("drag of the W2[1,1] slider for %.1f s (%s, live mp_max on)\n", elapsed,
               project.isEmpty() ? "paper's two-link case" : argv[2]);
@@ -115,10 +129,10 @@ int main(int argc, char** argv) {
               distinct / elapsed);
   std::printf("torque plot replots: %d (%.1f per second, batched to <= ~33)\n",
               window.torquePlot()->replotCount(), window.torquePlot()->replotCount() / elapsed);
-  if (liveShown >= 0)
-    std::printf("live mp_max %.4g kg on screen %.2f s after the release (goal <= 1 s)\n", liveMpMax,
-                (liveShown - released) / 1000.0);
-  else
-    std::printf("live mp_max not on screen within 120 s of the release\n");
+  for (std::size_t k = 0; k < liveAfter.size(); ++k)
+    std::printf("release %zu: live mp_max %.4g kg on screen %.2f s after the release (goal <= 1 s)\n", k + 1,
+                liveMpMax[k], liveAfter[k]);
+  if (static_cast<int>(liveAfter.size()) < releases)
+    std::printf("release %zu: live mp_max not on screen within 120 s of the release\n", liveAfter.size() + 1);
   return 0;
 }

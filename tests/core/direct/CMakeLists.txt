@@ -5,6 +5,7 @@ payload_add_gtest(core_direct_tests core
   test_limit_trajectory.cpp
   test_mesh_refinement.cpp
   test_open_loop_amplification.cpp
+  test_path_limit_cache.cpp
 )
 # The transcription's private header includes IPOPT's.
 target_link_libraries(core_direct_tests PRIVATE PkgConfig::IPOPT)
