@@ -44,6 +44,7 @@ Ipopt::ApplicationReturnStatus solveWithIpopt(const Ipopt::SmartPtr<HermiteSimps
     app->Options()->SetNumericValue("warm_start_slack_bound_frac", settings.warmPush);
     app->Options()->SetNumericValue("warm_start_mult_bound_push", settings.warmPush);
     app->Options()->SetNumericValue("mu_init", settings.warmMu);
+    app->Options()->SetStringValue("mu_strategy", "monotone");  // from mu_init down (IpoptSolve.hpp)
   }
   if (settings.timingStatistics) {  // IPOPT's summary and timing table on stdout
     app->Options()->SetIntegerValue("print_level", 3);

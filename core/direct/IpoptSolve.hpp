@@ -16,7 +16,9 @@ struct IpoptSettings {
   bool exactHessian = true;     // else limited-memory quasi-Newton
   // With start multipliers on the NLP (HermiteSimpsonNlp::setStartMultipliers): IPOPT's
   // warm_start_init_point, the start pushed only this far inside its bounds, and the barrier
-  // parameter started at warmMu (a start near the solution needs no large μ).
+  // parameter started at warmMu and decreased monotonically from there (a start near the
+  // solution needs no large μ; the adaptive rule of a cold start raises μ again and gives
+  // the start away: docs/performance.md, "The barrier on a warm-started mesh").
   double warmMu = 1e-6;
   double warmPush = 1e-6;
   // Print IPOPT's timing statistics (print_timing_statistics) to stdout.
