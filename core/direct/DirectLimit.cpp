@@ -143,7 +143,13 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
         const double tolGuess = std::max(options.refineTol, options.refineRelTol * std::abs(mpG));  // kg
         p->setTorqueRegularisation(options.torqueRegularisation * tolGuess / (n * problem.tf));    // kg/s
       }
-      if (options.settleFraction > 0.0) {
+      if (meshIndex == 0 && options.maxRefinements > 0 && options.firstMeshSettle > 0.0 &&
+          !(options.settleSpread_kg > 0.0)) {
+        // The first mesh only starts the next one (the refinement converges on two meshes
+        // that agree): it settles at firstMeshSettle·tol (LimitOptions).
+        p->setSettledStop(options.firstMeshSettle * options.refineTol, options.firstMeshSettle * options.refineRelTol,
+                          options.settleWindow, 1e-6, 1e-5);
+      } else if (options.settleFraction > 0.0) {
         const bool fixedSpread = options.settleSpread_kg > 0.0;  // kg, else a fraction of the tolerance
         p->setSettledStop(fixedSpread ? options.settleSpread_kg : options.settleFraction * options.refineTol,
                           fixedSpread ? 0.0 : options.settleFraction * options.refineRelTol, options.settleWindow,

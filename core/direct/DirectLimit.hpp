@@ -90,6 +90,12 @@ struct LimitOptions {
   // at most settleMu (HermiteSimpsonNlp::setSettledStop). settleFraction 0: IPOPT's own test only.
   double settleFraction = 0.02;
   double settleSpread_kg = 0.0;
+  // The first mesh of a refinement (maxRefinements > 0) settles once mp spread by at most
+  // firstMeshSettle·tol over settleWindow iterations, with μ ≤ 1e-5 and the defects within
+  // 1e-6 rad, rad/s: it only starts the next mesh (the refinement converges on two meshes
+  // that agree; it is reported only when the next mesh fails). PUMA 560: 100 → 49
+  // IPOPT iterations, the same mp_limit. 0: as every mesh. Not with settleSpread_kg.
+  double firstMeshSettle = 0.25;
   int settleWindow = 10;
   double settleDefect = 1e-8;  // rad, rad/s: the largest unscaled defect allowed to settle
   double settleMu = 1e-7;      // IPOPT's barrier parameter allowed to settle
