@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(PayloadStudio VERSION 0.1.4 DESCRIPTION "Maximum payload of robot arms by optimal control" LANGUAGES CXX)
+project(PayloadStudio VERSION 0.1.5 DESCRIPTION "Maximum payload of robot arms by optimal control" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -4,7 +4,8 @@
 //   - the worst event-loop stall: lateness of a 5 ms QTimer (goal ≤ 50 ms);
 //   - distinct solutions drawn per second (goal ≥ 10);
 //   - the time from the slider's release to the live maximum payload on screen (goal ≤ 1 s),
-//     waiting up to 120 s for it; with RELEASES, the drag and release are repeated that often.
+//     waiting up to 120 s for it; with RELEASES (1 to 3), the drag and release are repeated
+//     that often.
 // Run: QT_QPA_PLATFORM=offscreen build/bin/bench_gui_responsiveness [seconds] [PROJECT] [RELEASES]
 #include "app/MainWindow.hpp"
 #include "core/ocp/MaxPayloadSearch.hpp"
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 5.0;
 
   const QString project = argc > 2 ? QString::fromLocal8Bit(argv[2]) : QString();
-  const int releases = argc > 3 ? std::max(1, std::atoi(argv[3])) : 1;
+  const int releases = argc > 3 ? std::clamp(std::atoi(argv[3]), 1, 3) : 1;
 
   payload::app::MainWindow window;
   window.setLiveMaxPayload(true);  // as a user has it: the live maximum payload runs too
@@ -109,9 +110,10 @@ int main(int argc, char** argv) {
     drag.start();
     QTimer::singleShot(static_cast<int>(seconds * 1000), &application, [&] {
       drag.stop();
-      // Released one step off the drag's grid (it moves in steps of 4), at a W2 no search has
-      // seen, so the live maximum payload is computed anew rather than taken from a cache.
-      slider->setValue(position + 1);
+      // Released off the drag's grid (it moves in steps of 4), one, two or three steps for the
+      // first, second and third release, at a W2 no search has seen, so the live maximum
+      // payload is computed anew rather than taken from the window's cache.
+      slider->setValue(position + 1 + static_cast<int>(liveAfter.size()) % 3);
       slider->setSliderDown(false);
       elapsed += seconds;
       released = clock.elapsed();
