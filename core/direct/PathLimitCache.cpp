@@ -21,13 +21,27 @@ std::vector<double> feasibilityKey(const OptimalControlProblem& p) {
 
 namespace {
 
-// The options findPayloadLimit reads, as numbers (the rest of LimitOptions left at defaults by
-// the callers, the seed provider's limitOnMesh).
+// The options findPayloadLimit's numbers depend on, as numbers (not the time cap: a result
+// cut short by it is not kept; not the cancel flag, progress or timing printout).
 std::vector<double> optionsKey(const LimitOptions& o) {
-  return {static_cast<double>(o.intervals),  static_cast<double>(o.maxRefinements),
-          static_cast<double>(o.maxIterations), o.settleSpread_kg, o.settleFraction, o.refineTol,
-          static_cast<double>(o.settleWindow), o.settleDefect, o.settleMu, o.tol,
-          o.exactHessian ? 1.0 : 0.0,          o.torqueRegularisation};
+  return {static_cast<double>(o.intervals),
+          static_cast<double>(o.maxIntervals),
+          static_cast<double>(o.maxRefinements),
+          o.refineTol,
+          o.refineRelTol,
+          static_cast<double>(o.replayRefinements),
+          o.replayTol,
+          o.warmMultipliers ? 1.0 : 0.0,
+          o.torqueRegularisation,
+          static_cast<double>(o.maxIterations),
+          o.tol,
+          o.settleFraction,
+          o.settleSpread_kg,
+          o.firstMeshSettle,
+          static_cast<double>(o.settleWindow),
+          o.settleDefect,
+          o.settleMu,
+          o.exactHessian ? 1.0 : 0.0};
 }
 
 struct Entry {
