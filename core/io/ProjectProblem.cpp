@@ -99,11 +99,10 @@ OptimalControlProblem problemFromProject(const Project& project, std::shared_ptr
   std::vector<double> armature;
   armature.reserve(static_cast<size_t>(n));
   bool withRotors = false;
-  for (const auto& joint : model->joints) {
+  for (const auto& entry : project.motors) withRotors = withRotors || entry.second.rotorInertia > 0.0;
+  for (const auto& joint : model->joints) {  // a joint with a motor entry takes its rotor inertia
     const auto entry = project.motors.find(joint.name);
-    const bool given = entry != project.motors.end() && entry->second.rotorInertia > 0.0;
-    armature.push_back(given ? entry->second.rotorInertia : joint.armature);
-    withRotors = withRotors || given;
+    armature.push_back(entry != project.motors.end() ? entry->second.rotorInertia : joint.armature);
   }
   if (withRotors || project.solver.dynamics != model->dynamicsKernel)
     model = derivedModel(model, withRotors ? armature : std::vector<double>{}, project.solver.dynamics);
