@@ -173,15 +173,10 @@ LimitResult findPayloadLimit(const OptimalControlProblem& problem, const LimitOp
     constexpr double kMeshDrop = 0.05;
     if (warm && meshIndex > 0 && !converged && isSolved(nlp, status) && std::isfinite(previous) &&
         nlp->solutionMp() < (1.0 - kMeshDrop) * previous && !(options.cancel && options.cancel->load())) {
-      Eigen::VectorXd times(2 * intervals + 1);  // s, the mesh's collocation points
-      for (int k = 0; k < intervals; ++k) {
-        times(2 * k) = nodes(k);
-        times(2 * k + 1) = 0.5 * (nodes(k) + nodes(k + 1));
-      }
-      times(2 * intervals) = nodes(intervals);
       const double timeLeft = options.timeCap - seconds(start);
       if (timeLeft > 0.0) {
-        auto [again, againStatus] = solveMesh(guessAtTimes(*warm, n, times), warm->mp, NlpMultipliers{}, timeLeft);
+        auto [again, againStatus] =
+            solveMesh(guessAtTimes(*warm, n, nlp->pointTimes()), warm->mp, NlpMultipliers{}, timeLeft);
         const int first = nlp->iterations();
         const bool cancelled = options.cancel && options.cancel->load();
         if (cancelled || (isSolved(again, againStatus) && again->solutionMp() > nlp->solutionMp())) {
